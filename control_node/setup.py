@@ -1,0 +1,25 @@
+from glob import glob
+
+from setuptools import find_packages, setup
+
+package_name = 'control_node'
+
+setup(
+    name=package_name,
+    version='0.1.0',
+    packages=find_packages(exclude=['test', 'test.*']),
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
+        ('share/' + package_name, ['package.xml']),
+        ('share/' + package_name + '/config', glob('config/*.yaml')),
+        ('share/' + package_name + '/launch', glob('launch/*.launch.py')),
+    ],
+    install_requires=['setuptools', 'reentry_common'],
+    extras_require={'test': ['pytest']},
+    zip_safe=False,
+    maintainer='reentry-sil developers',
+    maintainer_email='reentry-sil@users.noreply.github.com',
+    description='Entry control of the re-entry SIL: PID on drag acceleration with bank rate limiter.',
+    license='Apache-2.0',
+    entry_points={'console_scripts': []},
+)
