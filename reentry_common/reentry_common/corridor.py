@@ -41,7 +41,7 @@ _FIXED_POINT_ITERATIONS = 8
 
 @dataclass(frozen=True)
 class Corridor:
-    """Corridor boundaries on a velocity grid (arrays of the same length; NaN = no boundary).
+    """Corridor boundaries on an ascending velocity grid (arrays of one length; NaN = no boundary).
 
     Drag in m/s^2, altitude in m, velocity in m/s (Earth-relative).
     """
@@ -84,11 +84,11 @@ def compute_corridor(
     atmosphere: US76Atmosphere | None = None,
     earth: EarthModel = WGS84,
 ) -> Corridor:
-    """Evaluate every boundary of the vehicle's corridor at the given velocities."""
+    """Evaluate every boundary of the vehicle's corridor at the given velocities (sorted ascending)."""
     atm = atmosphere if atmosphere is not None else us76()
     lim = vehicle.limits
     s_over_m = vehicle.reference_area_m2 / vehicle.mass_kg
-    vs = np.asarray(velocity_mps, dtype=float)
+    vs = np.unique(np.asarray(velocity_mps, dtype=float))  # ascending, as interpolation needs
     out = {k: np.full(vs.shape, np.nan) for k in (
         "hq", "hh", "qq", "qh", "nq", "nh", "cq", "ch")}
     for i, v in enumerate(vs):

@@ -21,7 +21,6 @@ from __future__ import annotations
 import bisect
 import math
 from dataclasses import dataclass, field
-from importlib import resources
 from pathlib import Path
 
 from .config import ConfigError, Section, load_yaml_mapping
@@ -39,7 +38,7 @@ __all__ = [
 
 def default_vehicle_path() -> Path:
     """The IXV-like vehicle file shipped with the package."""
-    return Path(str(resources.files("reentry_common") / "data" / "vehicles" / "ixv.yaml"))
+    return Path(__file__).resolve().parent / "data" / "vehicles" / "ixv.yaml"
 
 
 class ConstantAero:
