@@ -1,0 +1,109 @@
+"""The topic contract: the one source of truth for topic names, types, fields and frames.
+
+Only standard interfaces (common_interfaces and rosgraph_msgs), no custom ones.
+Scalar signals travel in stamped standard messages; where no message names
+them, a ``geometry_msgs/Vector3Stamped`` carries three related scalars and
+this table names its components (``drag_reference_mps2 = /guidance/drag
+vector.x``). Tools (CSV export, plots, the docs' table) read the names here.
+
+Every message of step k is stamped with the sim time of step k (k seconds
+for the default 1 s step). Frames: ``earth`` = ECEF (REP 105),
+``base_link`` = the vehicle body with REP 103 axes (x forward, y left, z up).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+__all__ = ["Field", "Topic", "TOPICS", "topic", "NODES"]
+
+PLANT = "reentry_sim_node"
+NAVIGATION = "navigation_node"
+GUIDANCE = "guidance_node"
+CONTROL = "control_node"
+NODES = (PLANT, NAVIGATION, GUIDANCE, CONTROL)
+
+
+@dataclass(frozen=True)
+class Field:
+    name: str  # the signal's name, with its unit
+    path: str  # the field path inside the message
+    description: str = ""
+
+
+@dataclass(frozen=True)
+class Topic:
+    name: str
+    type: str  # pkg/msg/Type
+    publisher: str
+    subscribers: tuple[str, ...]
+    frame: str
+    description: str
+    fields: tuple[Field, ...] = field(default_factory=tuple)
+    depth: int = 10  # KEEP_LAST depth, RELIABLE, VOLATILE
+
+
+def _v3(x: str, y: str, z: str, dx: str = "", dy: str = "", dz: str = "") -> tuple[Field, ...]:
+    return (Field(x, "vector.x", dx), Field(y, "vector.y", dy), Field(z, "vector.z", dz))
+
+
+TOPICS: tuple[Topic, ...] = (
+    Topic("/clock", "rosgraph_msgs/msg/Clock", PLANT, (NAVIGATION, GUIDANCE, CONTROL), "",
+          "sim time of the step being published; every node runs with use_sim_time",
+          (Field("clock_s", "clock", "sim time"),)),
+    # --- plant (truth) -------------------------------------------------------------------------
+    Topic("/sim/odometry", "nav_msgs/msg/Odometry", PLANT, (NAVIGATION,), "earth -> base_link",
+          "truth state: ECEF position, body attitude, Earth-relative velocity in base_link (Odometry convention)",
+          (Field("position_ecef_m", "pose.pose.position"), Field("orientation_earth_base_link", "pose.pose.orientation"),
+           Field("velocity_body_mps", "twist.twist.linear"))),
+    Topic("/sim/imu", "sensor_msgs/msg/Imu", PLANT, (NAVIGATION,), "base_link",
+          "truth specific force: the aerodynamic acceleration in base_link (what an accelerometer measures); "
+          "no angular velocity (3-DoF: covariance[0] = -1)",
+          (Field("specific_force_body_mps2", "linear_acceleration"), Field("orientation_earth_base_link", "orientation"))),
+    Topic("/sim/navsat", "sensor_msgs/msg/NavSatFix", PLANT, (), "earth",
+          "truth geodetic position (WGS84; latitude/longitude in degrees and altitude in metres, as NavSatFix defines)",
+          (Field("latitude_deg", "latitude"), Field("longitude_deg", "longitude"), Field("altitude_m", "altitude"))),
+    Topic("/sim/flight_path", "geometry_msgs/msg/Vector3Stamped", PLANT, (), "",
+          "truth Earth-relative speed, flight-path angle (positive up) and heading (clockwise from north)",
+          _v3("speed_mps", "flight_path_angle_rad", "heading_rad")),
+    Topic("/sim/aero", "geometry_msgs/msg/Vector3Stamped", PLANT, (), "",
+          "truth Mach number, angle of attack and bank angle applied over the step",
+          _v3("mach", "angle_of_attack_rad", "bank_achieved_rad")),
+    Topic("/sim/loads", "geometry_msgs/msg/Vector3Stamped", PLANT, (), "",
+          "truth drag acceleration, dynamic pressure and load factor",
+          _v3("drag_mps2", "dynamic_pressure_pa", "load_factor_g")),
+    Topic("/sim/heating", "geometry_msgs/msg/Vector3Stamped", PLANT, (), "",
+          "truth stagnation heat flux, integrated heat load and lift acceleration",
+          _v3("heat_flux_wpm2", "heat_load_jpm2", "lift_mps2")),
+    Topic("/sim/corridor", "diagnostic_msgs/msg/DiagnosticArray", PLANT, (), "",
+          "corridor monitoring: one status per limit (heat flux, dynamic pressure, load factor, ceiling), "
+          "OK / WARN / ERROR, with value, limit and margin"),
+    # --- navigation ----------------------------------------------------------------------------
+    Topic("/nav/odometry", "nav_msgs/msg/Odometry", NAVIGATION, (GUIDANCE,), "earth -> base_link",
+          "navigated state (pass-through of the truth, optional noise and bias)",
+          (Field("position_ecef_m", "pose.pose.position"), Field("orientation_earth_base_link", "pose.pose.orientation"),
+           Field("velocity_body_mps", "twist.twist.linear"))),
+    Topic("/nav/imu", "sensor_msgs/msg/Imu", NAVIGATION, (GUIDANCE,), "base_link",
+          "navigated specific force (pass-through, optional noise and bias)",
+          (Field("specific_force_body_mps2", "linear_acceleration"),)),
+    # --- guidance ------------------------------------------------------------------------------
+    Topic("/guidance/drag", "geometry_msgs/msg/Vector3Stamped", GUIDANCE, (CONTROL,), "",
+          "the drag reference, the navigated drag and the dynamic pressure estimate (for gain scheduling)",
+          _v3("drag_reference_mps2", "drag_measured_mps2", "dynamic_pressure_pa")),
+    Topic("/guidance/lateral", "geometry_msgs/msg/Vector3Stamped", GUIDANCE, (CONTROL,), "",
+          "lateral guidance: bank sign (+1 right, -1 left), heading error to the target and its deadband",
+          _v3("bank_sign", "heading_error_rad", "heading_deadband_rad")),
+    Topic("/guidance/range", "geometry_msgs/msg/Vector3Stamped", GUIDANCE, (), "",
+          "range-to-go on the great circle, predicted range of the reference, and the phase index",
+          _v3("range_to_go_m", "predicted_range_m", "phase")),
+    # --- control -------------------------------------------------------------------------------
+    Topic("/control/bank_command", "geometry_msgs/msg/Vector3Stamped", CONTROL, (PLANT,), "",
+          "bank command to the plant after the rate limiter, the command before it, and the PID output cos(bank)",
+          _v3("bank_command_rad", "bank_unlimited_rad", "cos_bank")),
+)
+
+_BY_NAME = {t.name: t for t in TOPICS}
+
+
+def topic(name: str) -> Topic:
+    """The contract entry of a topic."""
+    return _BY_NAME[name]
