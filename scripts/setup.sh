@@ -30,7 +30,7 @@ touch .venv/COLCON_IGNORE  # keep colcon's crawl of the repository out of the ve
 pip=(.venv/bin/python -m pip --disable-pip-version-check -q)
 "${pip[@]}" install -r requirements.txt
 "${pip[@]}" install --no-deps \
-  -e ./reentry_common -e ./reentry_sim_node -e ./navigation_node \
+  -e ./rclpy_compat -e ./reentry_common -e ./reentry_sim_node -e ./navigation_node \
   -e ./guidance_node -e ./control_node -e ./reentry_sil
 .venv/bin/reentry-sil --help >/dev/null
 echo "setup: done. Try: .venv/bin/reentry-sil --help"

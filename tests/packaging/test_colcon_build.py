@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-PACKAGES = ["reentry_common", "reentry_sim_node", "navigation_node", "guidance_node", "control_node", "reentry_sil"]
+PACKAGES = ["rclpy_compat", "reentry_common", "reentry_sim_node", "navigation_node", "guidance_node", "control_node", "reentry_sil"]
 
 
 @pytest.fixture(scope="module")

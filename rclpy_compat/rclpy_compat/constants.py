@@ -1,0 +1,2 @@
+"""Time unit constants (rclpy/constants.py)."""
+S_TO_NS = 1000 * 1000 * 1000
