@@ -641,6 +641,23 @@ class Node:
     def count_subscribers(self, topic_name):
         return self._count('subscription', topic_name)
 
+    def _endpoints(self, kind, topic_name):
+        fqn = self.resolve_topic_name(topic_name)
+        out = []
+        for k, t, typename, node_fqn in self._transport.graph():
+            if k == kind and t == fqn:
+                ns, _, name = node_fqn.rpartition('/')
+                out.append(TopicEndpointInfo(name, ns or '/', typename, kind))
+        return out
+
+    def get_publishers_info_by_topic(self, topic_name, no_mangle=False):
+        """Publishers of a topic (node name, namespace, type), as rclpy's TopicEndpointInfo."""
+        return self._endpoints('publisher', topic_name)
+
+    def get_subscriptions_info_by_topic(self, topic_name, no_mangle=False):
+        """Subscriptions of a topic (node name, namespace, type), as rclpy's TopicEndpointInfo."""
+        return self._endpoints('subscription', topic_name)
+
     def get_topic_names_and_types(self, no_demangle=False):
         topics = {}
         for _, topic, typename, _ in self._transport.graph():
@@ -654,4 +671,20 @@ class Node:
         return [name for name, _ in self.get_node_names_and_namespaces()]
 
 
-__all__ = ['Node', 'Clock', 'ClockType', 'expand_topic_name']
+class TopicEndpointInfo:
+    """The part of rclpy.topic_endpoint_info.TopicEndpointInfo the graph knows here."""
+
+    __slots__ = ('node_name', 'node_namespace', 'topic_type', 'endpoint_type')
+
+    def __init__(self, node_name, node_namespace, topic_type, endpoint_type):
+        self.node_name = node_name
+        self.node_namespace = node_namespace
+        self.topic_type = topic_type
+        self.endpoint_type = endpoint_type  # 'publisher' or 'subscription'
+
+    def __repr__(self):
+        return (f'TopicEndpointInfo(node_name={self.node_name!r}, node_namespace={self.node_namespace!r}, '
+                f'topic_type={self.topic_type!r}, endpoint_type={self.endpoint_type!r})')
+
+
+__all__ = ['Node', 'Clock', 'ClockType', 'TopicEndpointInfo', 'expand_topic_name']
