@@ -1,9 +1,10 @@
 """The bag layer: rosbag2-compatible (ROS 2 Jazzy, MCAP storage) logs written without ROS.
 
-- ``BagWriter``: ``metadata.yaml`` + one chunked, compressed ``.mcap`` (profile ``ros2``,
-  ``ros2msg`` schemas, ``cdr`` channels with ``offered_qos_profiles`` and ``topic_type_hash``,
-  Statistics, chunk and message indexes, the ``rosbag2`` metadata record, the run info as the
-  ``reentry_sil`` metadata record, scenario/parameter files as attachments).
+- ``BagWriter``: ``metadata.yaml`` + one chunked, compressed ``.mcap`` written by the ``mcap``
+  package's ``Writer`` (profile ``ros2``, ``ros2msg`` schemas, ``cdr`` channels with
+  ``offered_qos_profiles`` and ``topic_type_hash``, Statistics, chunk and message indexes, the
+  ``rosbag2`` metadata record, the run info as the ``reentry_sil`` metadata record,
+  scenario/parameter files as attachments).
 - ``read_messages``, ``bag_info`` / ``format_bag_info``, ``export_csv``: tools, also for bags
   left by a killed run (read up to the last complete chunk).
 - ``recover``: rewrite such a bag with a summary, for readers that need one.

@@ -67,8 +67,8 @@ def bag_info(bag_dir: Path) -> dict[str, Any]:
     stats_match = None
     if scan.statistics is not None:
         st = scan.statistics
-        stats_match = (st["message_count"] == count
-                       and {k: v for k, v in st["channel_message_counts"].items() if v}
+        stats_match = (st.message_count == count
+                       and {k: v for k, v in st.channel_message_counts.items() if v}
                        == {k: v for k, v in per_count.items() if v})
     yaml_count = None if meta is None else meta.get("message_count")
     return {

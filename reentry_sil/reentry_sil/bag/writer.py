@@ -1,22 +1,74 @@
-"""``BagWriter``: a rosbag2 (Jazzy, MCAP storage) bag directory written without ROS."""
+"""``BagWriter``: a rosbag2 (Jazzy, MCAP storage) bag directory written without ROS.
+
+The MCAP container is written by the ``mcap`` package's ``Writer`` (chunked, compressed,
+CRCs, summary with Statistics and indexes); this module adds what rosbag2 puts around it.
+"""
 from __future__ import annotations
 
+import io
 import json
 from pathlib import Path
 from typing import Any, Mapping
 
-from ._mcap import McapFileWriter
+from mcap.writer import CompressionType, Writer as McapWriter
+
 from .metadata import TopicEntry, build_metadata, serialized_metadata, write_metadata_yaml
 from .schema import QosProfile, msgdef, qos_list, qos_to_yaml, type_hash
 
-__all__ = ["BagWriter", "RUN_INFO_RECORD", "LIBRARY", "stringify_run_info", "media_type_for"]
+__all__ = ["BagWriter", "RUN_INFO_RECORD", "LIBRARY", "stringify_run_info", "media_type_for",
+           "compression_type", "open_mcap"]
 
 RUN_INFO_RECORD = "reentry_sil"  # name of the MCAP metadata record holding run_info
 ROSBAG2_RECORD = "rosbag2"  # rosbag2_storage_mcap's record (key serialized_metadata)
-LIBRARY = "reentry_sil.bag 1"  # fixed: the file must not depend on who wrote it, or when
+# fixed (mcap's default names its version): the file must not depend on who wrote it, or when
+LIBRARY = "reentry_sil.bag 2 (mcap-python)"
 BAG_STATE_KEY = "reentry_sil.bag_state"  # custom_data: recording | closed | recovered
 DEFAULT_CHUNK_SIZE = 64 * 1024
 DEFAULT_CHUNK_SPAN_NS = 10_000_000_000
+_COMPRESSION = {"zstd": CompressionType.ZSTD, "lz4": CompressionType.LZ4,
+                "none": CompressionType.NONE, "": CompressionType.NONE}
+
+
+def compression_type(name: str) -> CompressionType:
+    """The ``mcap`` compression for ``'zstd'``, ``'lz4'`` or ``'none'`` (``''``)."""
+    try:
+        return _COMPRESSION[name]
+    except KeyError:
+        raise ValueError(f"unsupported chunk compression {name!r} (zstd, lz4 or none)") from None
+
+
+class _FlushingFile(io.BufferedWriter):
+    """A new file that hands every write to the kernel at once, and counts the writes.
+
+    mcap's ``Writer`` writes to the file only when it closes a chunk (the chunk, then its
+    message indexes) and for records outside chunks (header, metadata, attachments, summary);
+    so each closed chunk is on its way to disk as soon as ``add_message`` returns, and a change
+    of ``writes`` across ``add_message`` means it closed one. (A raw unbuffered file would not
+    do: ``Writer`` wraps one in a ``BufferedWriter`` of its own.)
+    """
+
+    writes = 0
+
+    def __init__(self, path: Path) -> None:
+        super().__init__(io.FileIO(path, "x"))
+
+    def write(self, data: bytes) -> int:  # type: ignore[override]
+        n = super().write(data)
+        if n:
+            self.flush()  # no fsync: survives SIGKILL, not a power cut
+            self.writes += 1
+        return n
+
+
+def open_mcap(path: Path, *, compression: str, chunk_size: int, profile: str = "ros2",
+              library: str = LIBRARY) -> tuple[McapWriter, _FlushingFile]:
+    """Create ``path`` and start an mcap ``Writer`` on it (CRCs of chunks, data and summary)."""
+    ctype = compression_type(compression)
+    out = _FlushingFile(Path(path))
+    writer = McapWriter(out, chunk_size=chunk_size, compression=ctype, enable_crcs=True,
+                        enable_data_crcs=True)
+    writer.start(profile, library)
+    return writer, out
 
 
 def stringify_run_info(run_info: Mapping[str, Any]) -> dict[str, str]:
@@ -54,10 +106,11 @@ class BagWriter:
     compression : {'zstd', 'lz4', 'none'}
         MCAP chunk compression.
     chunk_size : int
-        A chunk is closed when its uncompressed payload reaches this many bytes ...
+        mcap's ``Writer`` closes a chunk when its uncompressed records exceed this many bytes ...
     chunk_span_ns : int or None
-        ... or when a message's log time is this far past the chunk's first one. Closed chunks
-        reach the kernel at once: a killed run keeps every closed chunk.
+        ... and this writer closes it when a message's log time is this far past the chunk's
+        earliest one (None: by size only). Closed chunks reach the kernel at once: a killed run
+        keeps every closed chunk.
     attachments : mapping of str to bytes, str or Path, optional
         Files stored as MCAP attachments (e.g. the scenario YAML and parameter YAML files):
         name -> content, or name -> path of the file to read.
@@ -78,6 +131,7 @@ class BagWriter:
                  chunk_span_ns: int | None = DEFAULT_CHUNK_SPAN_NS,
                  attachments: Mapping[str, bytes | str | Path] | None = None,
                  attachment_time_ns: int = 0) -> None:
+        compression_type(compression)  # reject a bad name before anything is created
         self.out_dir = Path(out_dir)
         self.out_dir.mkdir(parents=True, exist_ok=True)
         if any(self.out_dir.iterdir()):
@@ -92,19 +146,22 @@ class BagWriter:
         self._start = 0
         self._end = 0
         self._count = 0
+        self._durable = 0  # messages in closed chunks
+        self._open = 0  # messages in the open chunk
+        self._open_start = 0  # earliest log time in the open chunk
         self._started = False
+        self._closed = False
         self._state = "recording"
-        self._mcap = McapFileWriter(self.out_dir / self.file_name, profile="ros2",
-                                    library=LIBRARY, compression=compression,
-                                    chunk_size=chunk_size)
-        self._mcap.add_metadata(RUN_INFO_RECORD, self.run_info)
+        self._mcap, self._file = open_mcap(self.out_dir / self.file_name,
+                                           compression=compression, chunk_size=chunk_size)
+        self._mcap.add_metadata(RUN_INFO_RECORD, dict(sorted(self.run_info.items())))
         for name, content in (attachments or {}).items():
             if isinstance(content, Path):
                 content = content.read_bytes()
             elif isinstance(content, str):
                 content = content.encode("utf-8")
-            self._mcap.add_attachment(name, media_type_for(name), bytes(content),
-                                      log_time=attachment_time_ns)
+            self._mcap.add_attachment(create_time=0, log_time=attachment_time_ns, name=name,
+                                      media_type=media_type_for(name), data=bytes(content))
         self._write_yaml()
 
     # -- topics ------------------------------------------------------------------------------
@@ -129,16 +186,16 @@ class BagWriter:
 
     def _add_topic_raw(self, name: str, msgtype: str, schema_encoding: str, schema_data: bytes,
                        qos: list[QosProfile], rihs01: str, qos_text: str | None = None) -> None:
+        # mcap's chunked Writer puts Schema and Channel records into the open chunk
+        writes = self._file.writes
         if msgtype not in self._schema:
-            sid = len(self._schema) + 1
-            self._mcap.add_schema(sid, msgtype, schema_encoding, schema_data)
-            self._schema[msgtype] = sid
-        cid = len(self._channel) + 1
-        self._mcap.add_channel(cid, self._schema[msgtype], name, "cdr", {
+            self._schema[msgtype] = self._mcap.register_schema(msgtype, schema_encoding, schema_data)
+        self._channel[name] = self._mcap.register_channel(name, "cdr", self._schema[msgtype], {
             "offered_qos_profiles": qos_to_yaml(qos) if qos_text is None else qos_text,
             "topic_type_hash": rihs01,
         })
-        self._channel[name] = cid
+        if self._file.writes != writes:  # a long schema pushed the open chunk over chunk_size
+            self._chunk_closed()
         self._seq[name] = 0
         self._topics[name] = TopicEntry(name, msgtype, qos, rihs01)
         if self._started:
@@ -170,13 +227,15 @@ class BagWriter:
             raise KeyError(f"topic {topic} was not added")
         if not self._started:
             self._first_message()
-        mc = self._mcap
-        if (self.chunk_span_ns is not None and mc.open_chunk_messages
-                and log_time_ns - mc.open_chunk_start >= self.chunk_span_ns):
-            mc.flush_chunk()
+        if self._open:
+            if self.chunk_span_ns is not None and log_time_ns - self._open_start >= self.chunk_span_ns:
+                self.flush()
+            elif log_time_ns < self._open_start:
+                self._open_start = log_time_ns
+        if not self._open:
+            self._open_start = log_time_ns
         seq = self._seq[topic] = self._seq[topic] + 1
-        entry = self._topics[topic]
-        entry.message_count += 1
+        self._topics[topic].message_count += 1
         if self._count == 0:
             self._start = self._end = log_time_ns
         elif log_time_ns < self._start:
@@ -184,12 +243,21 @@ class BagWriter:
         elif log_time_ns > self._end:
             self._end = log_time_ns
         self._count += 1
-        mc.add_message(cid, seq, log_time_ns,
-                       log_time_ns if publish_time_ns is None else publish_time_ns, cdr_bytes)
+        self._open += 1
+        writes = self._file.writes
+        self._mcap.add_message(cid, log_time_ns, cdr_bytes,
+                               log_time_ns if publish_time_ns is None else publish_time_ns, seq)
+        if self._file.writes != writes:  # the Writer closed the chunk at chunk_size
+            self._chunk_closed()
+
+    def _chunk_closed(self) -> None:
+        self._durable = self._count
+        self._open = 0
 
     def flush(self) -> None:
         """Close the open chunk now (it reaches the kernel; no fsync)."""
-        self._mcap.flush_chunk()
+        self._mcap.flush()
+        self._chunk_closed()
 
     @property
     def message_count(self) -> int:
@@ -199,7 +267,7 @@ class BagWriter:
     @property
     def durable_message_count(self) -> int:
         """Messages inside closed chunks: what survives if the process is killed now."""
-        return self._mcap.flushed_message_count
+        return self._durable
 
     # -- metadata ------------------------------------------------------------------------------
     def _info(self) -> dict[str, Any]:
@@ -212,19 +280,24 @@ class BagWriter:
     def _write_yaml(self) -> None:
         write_metadata_yaml(self.out_dir, self._info())
 
+    def _rosbag2_record(self) -> None:
+        self._mcap.add_metadata(ROSBAG2_RECORD, {"serialized_metadata": serialized_metadata(self._info())})
+
     def _first_message(self) -> None:
         self._started = True
-        self._mcap.add_metadata(ROSBAG2_RECORD, {"serialized_metadata": serialized_metadata(self._info())})
+        self._rosbag2_record()
         self._write_yaml()
 
     def close(self) -> None:
         """Flush, write the final ``rosbag2`` record, the MCAP summary, and ``metadata.yaml``."""
-        if self._mcap.closed:
+        if self._closed:
             return
-        self._mcap.flush_chunk()
+        self.flush()
         self._state = "closed" if self._state == "recording" else self._state
-        self._mcap.add_metadata(ROSBAG2_RECORD, {"serialized_metadata": serialized_metadata(self._info())})
-        self._mcap.close()
+        self._rosbag2_record()
+        self._mcap.finish()
+        self._file.close()
+        self._closed = True
         self._write_yaml()
 
     def __enter__(self) -> "BagWriter":

@@ -6,6 +6,8 @@ import json
 import pytest
 import yaml
 from mcap.reader import NonSeekingReader, make_reader
+from mcap.records import Chunk, DataEnd
+from mcap.stream_reader import StreamReader
 from mcap_ros2.decoder import DecoderFactory
 from rosbags.highlevel import AnyReader
 from rosbags.rosbag2 import Reader as Rosbag2Reader
@@ -75,6 +77,10 @@ def test_mcap_stream_reader_validates_crcs_and_finds_metadata_and_attachments(ba
         msgs = [(c.topic, m.log_time, m.data) for _, c, m in
                 NonSeekingReader(f, validate_crcs=True).iter_messages()]
     assert msgs == [(t, lt, d) for t, _, lt, d, _ in bag.messages]
+    with bag.mcap.open("rb") as f:  # the CRCs are there to validate (0 would skip the check)
+        records = list(StreamReader(f, emit_chunks=True, validate_crcs=True).records)
+    assert all(r.uncompressed_crc for r in records if isinstance(r, Chunk))
+    assert [r.data_section_crc != 0 for r in records if isinstance(r, DataEnd)] == [True]
     with bag.mcap.open("rb") as f:
         reader = make_reader(f)
         metadata = list(reader.iter_metadata())

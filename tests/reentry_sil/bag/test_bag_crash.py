@@ -182,3 +182,38 @@ def test_recover_of_a_complete_bag_changes_no_message(bag, tmp_path):
     b = list(read_messages(tmp_path / "copy", raw=True))
     assert a == b and len(a) == len(bag.messages)
     assert bag_info(tmp_path / "copy")["run_info"] == bag_info(bag.path)["run_info"]
+
+
+@pytest.mark.parametrize("span", [None, 3_000_000_000])
+def test_closed_chunks_are_on_disk_while_the_writer_is_open(tmp_path, span):
+    """Against the file as another reader sees it while the writer is still open: after every
+    write, the messages our scanner and the ``mcap`` stream reader find on disk are exactly the
+    ``durable_message_count`` first ones -- whether mcap's Writer closed the chunk by size
+    (``chunk_size``) or the bag writer by log-time span -- so closed chunks reach the kernel at
+    once and the count a caller relies on is true."""
+    from reentry_sil.bag import BagWriter
+    from reentry_sil.bag.samples import MIX_TOPICS
+
+    msgs = list(realistic_mix(12))
+    out = tmp_path / "bag"
+    w = BagWriter(out, run_info={}, chunk_size=4096, chunk_span_ns=span)
+    for topic, msgtype in MIX_TOPICS.items():
+        w.add_topic(topic, msgtype)
+    seen = set()
+    for i, (topic, _, lt, data, _) in enumerate(msgs):
+        w.write(topic, lt, data)
+        n = w.durable_message_count
+        if n in seen:
+            continue
+        seen.add(n)
+        ours = [(m.topic, m.log_time_ns, m.msg) for m in read_messages(out, raw=True)]
+        assert ours == sorted([(t, t_ns, d) for t, _, t_ns, d, _ in msgs[:n]], key=lambda m: m[1])
+        streamed = []
+        with (out / w.file_name).open("rb") as f:
+            with pytest.raises(McapError):  # the file ends after the last closed chunk
+                for _, c, m in NonSeekingReader(f, validate_crcs=True).iter_messages(
+                        log_time_order=False):
+                    streamed.append((c.topic, m.log_time, m.data))
+        assert streamed == [(t, t_ns, d) for t, _, t_ns, d, _ in msgs[:n]]
+    w.close()
+    assert len(seen) > 4  # several chunks were closed while writing

@@ -136,3 +136,23 @@ def test_writer_rejects_misuse(tmp_path):
             w.write("/nope", 0, b"\x00\x01\x00\x00")
         with pytest.raises(KeyError):
             w.add_topic("/x", "no_pkg/msg/Nothing")
+
+
+def test_bag_without_messages_lists_its_topics(tmp_path):
+    """A bag closed before any message (mcap's Writer keeps Schema and Channel records in the
+    open chunk, so they are only in the summary): ``bag_info`` and the ``mcap`` reader still
+    list every topic with its type and a zero count; ``read_messages`` yields nothing."""
+    from mcap.reader import make_reader
+
+    with BagWriter(tmp_path / "bag", run_info={"scenario": "empty"}) as w:
+        for topic, msgtype in MIX_TOPICS.items():
+            w.add_topic(topic, msgtype)
+    info = bag_info(tmp_path / "bag")
+    assert info["complete"] and info["message_count"] == 0
+    assert {t["name"]: (t["type"], t["count"]) for t in info["topics"]} == \
+        {t: (ty, 0) for t, ty in MIX_TOPICS.items()}
+    assert list(read_messages(tmp_path / "bag")) == []
+    with (tmp_path / "bag" / "bag_0.mcap").open("rb") as f:
+        summary = make_reader(f, validate_crcs=True).get_summary()
+    assert {c.topic for c in summary.channels.values()} == set(MIX_TOPICS)
+    assert summary.statistics.message_count == 0
