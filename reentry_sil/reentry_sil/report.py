@@ -1,4 +1,18 @@
-"""The run report ``report.json``: terminal state, peaks, heat load, provenance."""
+"""The run report ``report.json``: terminal state and guidance errors, peaks against limits, provenance.
+
+Terminal errors (docs/guidance_control.md, "Terminal errors"):
+
+* ``range_km``: great-circle range flown (entry point to terminal point) minus the desired range
+  (entry point to target), both on the sphere of the WGS84 equatorial radius (thesis eq. 76);
+* ``miss_distance_km``: great-circle distance from the terminal point to the target;
+* ``velocity_pct``: terminal Earth-relative speed against the nominal ``M_target a_US76(h_target)``
+  (448.58 m/s for Mach 1.5 at 26 km), in percent;
+* ``altitude_pct``: terminal altitude against the target altitude (26 km), in percent.
+
+``meets_spec`` holds when the flight ended at the Mach trigger with |range| < 10 km, miss < 10 km,
+|velocity| < 0.2 %, |altitude| < 3 % (thesis L3240-L3242; the miss distance is this project's),
+no corridor limit exceeded and the bank rate never above its limit.
+"""
 from __future__ import annotations
 
 import json
@@ -6,31 +20,48 @@ import math
 from pathlib import Path
 from typing import Sequence
 
+from reentry_common.atmosphere import us76
 from reentry_common.earth import great_circle_range_m
 from reentry_common.scenario import Scenario
 from reentry_common.vehicle import Vehicle
 from reentry_sim_node.dynamics import FlightPoint
 from reentry_sim_node.entry_plant import PlantSettings, StopReason
 
-__all__ = ["build_report", "write_report", "format_terminal_table"]
+__all__ = ["SPEC", "build_report", "write_report", "format_terminal_table", "terminal_errors", "nominal_terminal_speed_mps"]
 
-REPORT_VERSION = 1
+REPORT_VERSION = 2
+SPEC = {"range_km": 10.0, "miss_distance_km": 10.0, "velocity_pct": 0.2, "altitude_pct": 3.0}
+_RATE_TOLERANCE = 1e-9  # deg/s: the rate limiter's own rounding
 
 
-def _terminal_block(scenario: Scenario, fp: FlightPoint) -> dict:
-    eip = scenario.eip
+def nominal_terminal_speed_mps(scenario: Scenario) -> float:
+    """The nominal terminal speed: target Mach times the US76 speed of sound at the target altitude."""
+    t = scenario.target
+    return t.mach * us76()(t.altitude_m).speed_of_sound_mps
+
+
+def terminal_errors(scenario: Scenario, fp: FlightPoint) -> dict:
+    eip, t = scenario.eip, scenario.target
+    flown = great_circle_range_m(eip.latitude_rad, eip.longitude_rad, fp.latitude_rad, fp.longitude_rad)
+    miss = great_circle_range_m(fp.latitude_rad, fp.longitude_rad, t.latitude_rad, t.longitude_rad)
+    v_nom = nominal_terminal_speed_mps(scenario)
     return {
-        "time_s": fp.time_s,
-        "altitude_m": fp.altitude_m,
-        "latitude_deg": math.degrees(fp.latitude_rad),
-        "longitude_deg": math.degrees(fp.longitude_rad),
-        "velocity_mps": fp.speed_mps,
-        "mach": fp.mach,
-        "flight_path_angle_deg": math.degrees(fp.flight_path_angle_rad),
-        "heading_deg": math.degrees(fp.heading_rad),
-        "range_flown_km": great_circle_range_m(eip.latitude_rad, eip.longitude_rad, fp.latitude_rad, fp.longitude_rad)
-        / 1000.0,
+        "range_km": (flown - scenario.range_to_target_m) / 1000.0,
+        "miss_distance_km": miss / 1000.0,
+        "velocity_pct": 100.0 * (fp.speed_mps - v_nom) / v_nom,
+        "altitude_pct": 100.0 * (fp.altitude_m - t.altitude_m) / t.altitude_m,
     }
+
+
+def _max_bank_rate_deg_s(points: Sequence[FlightPoint], gnc_step_s: float) -> float:
+    """Largest change of the bank command between consecutive GNC steps, per GNC step [deg/s].
+
+    The bank is held over each step (zero-order hold), so this is the rate the limiter bounds. The
+    first point (t = 0, before any command) is left out; the last step, cut short at the Mach
+    trigger, counts with the full GNC step, because its command was issued for the whole step.
+    """
+    steps = [abs(b.bank_rad - a.bank_rad) for a, b in zip(points[1:], points[2:])]
+    return math.degrees(max(steps, default=0.0)) / gnc_step_s
 
 
 def build_report(
@@ -41,10 +72,59 @@ def build_report(
     stop_reason: str,
     mode: dict,
     wall_time_s: float,
+    bank_rate_limit_deg_s: float,
+    extra: dict | None = None,
 ) -> dict:
     """Assemble the report; every value but ``wall_time_s`` is deterministic."""
     last = points[-1]
-    return {
+    eip, t = scenario.eip, scenario.target
+    lim = vehicle.limits
+    peaks = {
+        "heat_flux_wpm2": max(p.heat_flux_wpm2 for p in points),
+        "dynamic_pressure_pa": max(p.dynamic_pressure_pa for p in points),
+        "load_factor_g": max(p.load_factor_g for p in points),
+        "bank_rate_deg_s": _max_bank_rate_deg_s(points, settings.gnc_step_s),
+    }
+    limits = {
+        "heat_flux_wpm2": lim.heat_flux_wpm2 if math.isfinite(lim.heat_flux_wpm2) else None,
+        "dynamic_pressure_pa": lim.dynamic_pressure_pa if math.isfinite(lim.dynamic_pressure_pa) else None,
+        "load_factor_g": lim.load_factor_g if math.isfinite(lim.load_factor_g) else None,
+        "bank_rate_deg_s": bank_rate_limit_deg_s,
+    }
+    exceeded = [k for k in peaks if limits[k] is not None
+                and peaks[k] > limits[k] + (_RATE_TOLERANCE if k == "bank_rate_deg_s" else 0.0)]
+    errors = terminal_errors(scenario, last)
+    meets = (stop_reason == StopReason.MACH_TRIGGER and not exceeded
+             and all(abs(errors[k]) < SPEC[k] for k in SPEC))
+    terminal = {
+        "time_s": last.time_s,
+        "altitude_m": last.altitude_m,
+        "latitude_deg": math.degrees(last.latitude_rad),
+        "longitude_deg": math.degrees(last.longitude_rad),
+        "velocity_mps": last.speed_mps,
+        "mach": last.mach,
+        "flight_path_angle_deg": math.degrees(last.flight_path_angle_rad),
+        "heading_deg": math.degrees(last.heading_rad),
+        "range_flown_km": great_circle_range_m(eip.latitude_rad, eip.longitude_rad, last.latitude_rad,
+                                               last.longitude_rad) / 1000.0,
+        "target": {
+            "latitude_deg": math.degrees(t.latitude_rad),
+            "longitude_deg": math.degrees(t.longitude_rad),
+            "altitude_m": t.altitude_m,
+            "mach": t.mach,
+            "velocity_mps": nominal_terminal_speed_mps(scenario),
+            "range_km": scenario.range_to_target_m / 1000.0,
+        },
+        "errors": errors,
+        "peaks": peaks,
+        "limits": limits,
+        "limits_exceeded": exceeded,
+        "heat_load_jpm2": last.heat_load_jpm2,
+        "meets_spec": meets,
+        "spec": SPEC,
+        "wall_time_s": wall_time_s,
+    }
+    report = {
         "report_version": REPORT_VERSION,
         "scenario": {"name": scenario.name, "file": scenario.source,
                      "range_to_target_km": scenario.range_to_target_m / 1000.0},
@@ -54,20 +134,19 @@ def build_report(
                      "altitude_floor_m": settings.altitude_floor_m, "max_time_s": settings.max_time_s},
         "stop_reason": stop_reason,
         "stop_description": StopReason.DESCRIPTIONS.get(stop_reason, stop_reason),
-        "terminal": _terminal_block(scenario, last),
-        "peaks": {
-            "heat_flux_wpm2": max(p.heat_flux_wpm2 for p in points),
-            "dynamic_pressure_pa": max(p.dynamic_pressure_pa for p in points),
-            "load_factor_g": max(p.load_factor_g for p in points),
-        },
+        "terminal": terminal,
+        "peaks": peaks,
         "heat_load_jpm2": last.heat_load_jpm2,
         "wall_time_s": wall_time_s,
     }
+    if extra:
+        report.update(extra)
+    return report
 
 
-def write_report(report: dict, out_dir: Path) -> Path:
+def write_report(report: dict, out_dir: Path, name: str = "report.json") -> Path:
     out_dir.mkdir(parents=True, exist_ok=True)
-    path = out_dir / "report.json"
+    path = out_dir / name
     tmp = path.with_suffix(".json.tmp")
     tmp.write_text(json.dumps(report, indent=2) + "\n")
     tmp.replace(path)
@@ -75,24 +154,37 @@ def write_report(report: dict, out_dir: Path) -> Path:
 
 
 def format_terminal_table(report: dict) -> str:
+    """The thesis-style terminal table (thesis Table 23: nominal, actual, guidance error) and the peaks."""
     t = report["terminal"]
+    tg, e = t["target"], t["errors"]
     rows = [
-        ("time", f"{t['time_s']:.2f} s"),
-        ("altitude", f"{t['altitude_m'] / 1000.0:.3f} km"),
-        ("latitude", f"{t['latitude_deg']:.4f} deg"),
-        ("longitude", f"{t['longitude_deg']:.4f} deg"),
-        ("velocity (Earth-relative)", f"{t['velocity_mps']:.2f} m/s"),
-        ("Mach", f"{t['mach']:.4f}"),
-        ("flight-path angle", f"{t['flight_path_angle_deg']:.3f} deg"),
-        ("range flown", f"{t['range_flown_km']:.1f} km"),
+        ("Velocity", f"{tg['velocity_mps']:.4f} m/s", f"{t['velocity_mps']:.4f} m/s", f"{e['velocity_pct']:+.4f} %"),
+        ("Altitude", f"{tg['altitude_m'] / 1000.0:.3f} km", f"{t['altitude_m'] / 1000.0:.3f} km",
+         f"{e['altitude_pct']:+.4f} %"),
+        ("Latitude", f"{tg['latitude_deg']:.4f} deg", f"{t['latitude_deg']:.4f} deg",
+         f"{t['latitude_deg'] - tg['latitude_deg']:+.4f} deg"),
+        ("Longitude", f"{tg['longitude_deg']:.4f} deg", f"{t['longitude_deg']:.4f} deg",
+         f"{(t['longitude_deg'] - tg['longitude_deg'] + 180.0) % 360.0 - 180.0:+.4f} deg"),
+        ("Range", f"{tg['range_km']:.1f} km", f"{t['range_flown_km']:.1f} km", f"{e['range_km']:+.3f} km"),
+        ("Miss distance", "0 km", f"{e['miss_distance_km']:.3f} km", f"{e['miss_distance_km']:.3f} km"),
     ]
-    p = report["peaks"]
-    rows += [
-        ("peak heat flux", f"{p['heat_flux_wpm2'] / 1000.0:.1f} kW/m^2"),
-        ("peak dynamic pressure", f"{p['dynamic_pressure_pa']:.0f} Pa"),
-        ("peak load factor", f"{p['load_factor_g']:.2f} g"),
-        ("heat load", f"{report['heat_load_jpm2'] / 1e6:.1f} MJ/m^2"),
+    head = ("Conditions", "Nominal", "Actual", "Guidance error")
+    widths = [max(len(r[i]) for r in rows + [head]) for i in range(4)]
+    line = lambda r: ("  " + "  ".join(f"{c:<{w}}" for c, w in zip(r, widths))).rstrip()  # noqa: E731
+    out = [f"terminal state: {report['stop_description']} at t = {t['time_s']:.2f} s (Mach {t['mach']:.4f})",
+           line(head)] + [line(r) for r in rows]
+    p, lim = t["peaks"], t["limits"]
+
+    def vs(key, scale, unit, fmt):
+        limit = lim[key]
+        return f"{p[key] * scale:{fmt}} {unit}" + (f" (limit {limit * scale:{fmt}})" if limit is not None else "")
+
+    out += [
+        f"  peak heat flux {vs('heat_flux_wpm2', 1e-3, 'kW/m^2', '.1f')}, "
+        f"dynamic pressure {vs('dynamic_pressure_pa', 1.0, 'Pa', '.0f')}, "
+        f"load factor {vs('load_factor_g', 1.0, 'g', '.2f')}, bank rate {vs('bank_rate_deg_s', 1.0, 'deg/s', '.2f')}",
+        f"  heat load {t['heat_load_jpm2'] / 1e6:.1f} MJ/m^2; "
+        f"specification {'met' if t['meets_spec'] else 'NOT met'}"
+        + (f" (limits exceeded: {', '.join(t['limits_exceeded'])})" if t["limits_exceeded"] else ""),
     ]
-    width = max(len(r[0]) for r in rows)
-    head = f"terminal state: {report['stop_description']}"
-    return "\n".join([head] + [f"  {name:<{width}}  {value}" for name, value in rows])
+    return "\n".join(out)

@@ -74,7 +74,39 @@ def test_user_mistakes_get_one_line_and_exit_2(reentry_sil_exe, tmp_path, scenar
     assert "Traceback" not in res.stderr
 
 
-def test_closed_loop_without_guidance_is_refused_clearly(reentry_sil_exe, repo, tmp_path):
+def test_closed_loop_run_reports_errors_peaks_limits_and_the_table(reentry_sil_exe, repo, tmp_path):
+    """Without --open-loop-bank-deg the run flies closed loop; the terminal block carries the issue's keys."""
     res = _run(reentry_sil_exe, "run", "--scenario", repo / "scenarios/ixv_nominal.yaml", "--out", tmp_path)
+    assert res.returncode == 0, res.stderr
+    report = json.loads((tmp_path / "report.json").read_text())
+    t = report["terminal"]
+    assert {"target", "errors", "peaks", "limits", "heat_load_jpm2", "meets_spec", "wall_time_s"} <= set(t)
+    assert set(t["errors"]) == {"range_km", "miss_distance_km", "velocity_pct", "altitude_pct"}
+    assert set(t["peaks"]) == set(t["limits"]) == {"heat_flux_wpm2", "dynamic_pressure_pa", "load_factor_g",
+                                                   "bank_rate_deg_s"}
+    assert t["meets_spec"] is True and report["mode"]["guidance"] == "closed_loop"
+    assert t["target"]["velocity_mps"] == pytest.approx(448.58, abs=0.01)
+    assert report["footprint"]["min_range_km"] < t["target"]["range_km"] < report["footprint"]["max_range_km"]
+    for word in ("Nominal", "Actual", "Guidance error", "Velocity", "Altitude", "Range", "Miss distance"):
+        assert word in res.stdout
+
+
+def test_target_outside_the_footprint_is_refused_before_flight(reentry_sil_exe, tmp_path):
+    """A target 10000 km away (beyond the 9028 km shallow flight) gets one line with the band and the range, exit 2."""
+    far = GOOD.replace("latitude_deg: 3.2721, longitude_deg: -123.1265", "latitude_deg: 4.0, longitude_deg: -97.0")
+    scenario = tmp_path / "far.yaml"
+    scenario.write_text(far)
+    res = _run(reentry_sil_exe, "run", "--scenario", scenario, "--out", tmp_path / "out")
     assert res.returncode == 2
-    assert "--open-loop-bank-deg" in res.stderr and "Traceback" not in res.stderr
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in res.stderr
+    assert "target out of reach" in lines[0] and "footprint of this entry point is" in lines[0]
+    assert not (tmp_path / "out" / "report.json").exists()
+
+
+def test_footprint_command_writes_the_band(reentry_sil_exe, repo, tmp_path):
+    res = _run(reentry_sil_exe, "footprint", "--scenario", repo / "scenarios/ixv_nominal.yaml", "--out", tmp_path)
+    assert res.returncode == 0, res.stderr
+    fp = json.loads((tmp_path / "footprint.json").read_text())
+    assert fp["min_range_km"] <= 4600.0 and fp["max_range_km"] >= 7700.0
+    assert fp["target_inside"] is True

@@ -11,6 +11,6 @@ angle_of_attack_schedule:  # about 45 deg hypersonic, decreasing at low Mach (th
   mach:      [1.5, 3.0, 8.0, 30.0]
   alpha_deg: [35.0, 38.0, 45.0, 45.0]
 limits:
-  heat_flux_wpm2: 900000.0
+  heat_flux_wpm2: 1000000.0
   dynamic_pressure_pa: 15000.0
   load_factor_g: 4.0

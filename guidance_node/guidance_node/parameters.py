@@ -1,0 +1,160 @@
+"""Parameters of the entry guidance, their defaults, and the ROS-layout parameter file loader.
+
+The file ``guidance_node/config/guidance_node.yaml`` holds one value per parameter under
+``guidance_node: {ros__parameters: {...}}``. Angles appear only in names ending ``_deg``; the
+dataclass keeps the values as written and offers radian properties. Each default, its unit and
+its source are listed in docs/guidance_control.md.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+from pathlib import Path
+
+from reentry_common.config import ConfigError, Section, load_yaml_mapping
+
+__all__ = ["GuidanceParameters", "load_guidance_parameters", "default_guidance_parameters_path", "NODE_NAME"]
+
+NODE_NAME = "guidance_node"
+
+
+@dataclass(frozen=True)
+class GuidanceParameters:
+    """Shuttle-style drag guidance settings (thesis ch. 3; sources in docs/guidance_control.md).
+
+    Pre-entry (thesis 3.1)
+        pre_entry_end_dynamic_pressure_pa: pre-entry ends when q reaches it (478.8 Pa = 10 lb/ft^2).
+        pre_entry_bank_deg: bank magnitude held in pre-entry when no pre-flight plan gives one.
+        pre_entry_sweep_min_deg, pre_entry_sweep_max_deg, pre_entry_sweep_count: grid of the
+            pre-flight sweep (thesis L1824-L1829: 11 equidistant values from 10 to 70 deg).
+    Reference profile (thesis 3.2-3.4)
+        heat_rate_reference_wpm2: heat flux of the constant-heat-rate quadratic (thesis L1505).
+        heat_rate_end_speed_mps: third point of the quadratic, first HR/CD junction (thesis L1519).
+        constant_drag_end_speed_mps: V3, end of constant drag, start of transition (thesis L1546).
+        constant_drag_search_step_mps: step of the narrowest-corridor search for D0 (thesis L1547).
+        upper_limit_margin_mps2: margin of every bound (C1, D0, c) below the upper limit (thesis
+            L1701: "0.1").
+        heat_rate_ceiling_margin_mps2: margin of the C1 bound above the ceiling (thesis: 0, Fig. 48).
+        constant_drag_ceiling_margin_mps2: margin of the D0 bound above the ceiling (thesis
+            L1702: "0.1").
+        transition_slope_min, transition_slope_max: bounds of c [1/m] (thesis L1720-L1752).
+    Range correction (thesis 3.5)
+        range_error_gain: fraction of the range error corrected per step (the thesis: 1).
+        heat_rate_switch_margin_mps: the CD phase starts at V2 + this (thesis L1832, 300 m/s).
+        heat_rate_c1_step_max_mps2: |dC1| per step (thesis L1849: 0.4).
+        constant_drag_recentre_step_mps2: in the heat-rate phase, D0 returns toward its initial
+            mid-corridor value by at most this per step (not in the thesis; see the correction law).
+        constant_drag_step_max_mps2: |dD0| per step in the CD phase (thesis L1879: 0.0005).
+        transition_slope_step_max: |dc| per step in the transition [1/m] (thesis L1889: 2e-8).
+    Lateral guidance (Shuttle-style; the thesis has none, design note 2.10)
+        lateral_deadband_high_speed_deg at lateral_deadband_high_speed_mps and
+        lateral_deadband_low_speed_deg at lateral_deadband_low_speed_mps: heading-error deadband,
+            linear in speed between the two points and held outside them.
+        lateral_reversal_min_speed_mps: no reversal below this speed.
+    """
+
+    pre_entry_end_dynamic_pressure_pa: float = 478.8
+    pre_entry_bank_deg: float = 40.0
+    pre_entry_sweep_min_deg: float = 10.0
+    pre_entry_sweep_max_deg: float = 70.0
+    pre_entry_sweep_count: int = 11
+    heat_rate_reference_wpm2: float = 600_000.0
+    heat_rate_end_speed_mps: float = 5000.0
+    constant_drag_end_speed_mps: float = 2000.0
+    constant_drag_search_step_mps: float = 100.0
+    upper_limit_margin_mps2: float = 2.0
+    heat_rate_ceiling_margin_mps2: float = 1.0
+    constant_drag_ceiling_margin_mps2: float = 3.0
+    transition_slope_min: float = 1.0e-9
+    transition_slope_max: float = 2.0e-5
+    range_error_gain: float = 1.0
+    heat_rate_switch_margin_mps: float = 300.0
+    heat_rate_c1_step_max_mps2: float = 0.4
+    constant_drag_recentre_step_mps2: float = 0.05
+    constant_drag_step_max_mps2: float = 0.005
+    transition_slope_step_max: float = 2.0e-8
+    lateral_deadband_high_speed_deg: float = 10.0
+    lateral_deadband_high_speed_mps: float = 4000.0
+    lateral_deadband_low_speed_deg: float = 4.0
+    lateral_deadband_low_speed_mps: float = 1000.0
+    lateral_reversal_min_speed_mps: float = 600.0
+
+    def __post_init__(self):
+        for f in fields(self):
+            v = getattr(self, f.name)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+                raise ValueError(f"{f.name} must be a finite number, got {v!r}")
+        positive = [
+            "pre_entry_end_dynamic_pressure_pa", "heat_rate_reference_wpm2", "heat_rate_end_speed_mps",
+            "constant_drag_end_speed_mps", "constant_drag_search_step_mps", "transition_slope_min",
+            "transition_slope_max", "range_error_gain", "heat_rate_c1_step_max_mps2", "constant_drag_step_max_mps2",
+            "transition_slope_step_max", "constant_drag_recentre_step_mps2", "lateral_deadband_high_speed_deg", "lateral_deadband_low_speed_deg",
+            "lateral_deadband_high_speed_mps", "lateral_deadband_low_speed_mps",
+        ]
+        for name in positive:
+            if not getattr(self, name) > 0.0:
+                raise ValueError(f"{name} must be > 0, got {getattr(self, name)}")
+        for name in ("upper_limit_margin_mps2", "heat_rate_ceiling_margin_mps2", "constant_drag_ceiling_margin_mps2", "heat_rate_switch_margin_mps",
+                     "lateral_reversal_min_speed_mps"):
+            if getattr(self, name) < 0.0:
+                raise ValueError(f"{name} must be >= 0, got {getattr(self, name)}")
+        if not 0.0 < self.pre_entry_bank_deg <= 90.0:
+            raise ValueError(f"pre_entry_bank_deg must be in (0, 90], got {self.pre_entry_bank_deg}")
+        if not 0.0 <= self.pre_entry_sweep_min_deg < self.pre_entry_sweep_max_deg <= 90.0:
+            raise ValueError("need 0 <= pre_entry_sweep_min_deg < pre_entry_sweep_max_deg <= 90, got "
+                             f"{self.pre_entry_sweep_min_deg} and {self.pre_entry_sweep_max_deg}")
+        if not (isinstance(self.pre_entry_sweep_count, int) and self.pre_entry_sweep_count >= 2):
+            raise ValueError(f"pre_entry_sweep_count must be an integer >= 2, got {self.pre_entry_sweep_count!r}")
+        if not self.constant_drag_end_speed_mps < self.heat_rate_end_speed_mps:
+            raise ValueError("constant_drag_end_speed_mps must be below heat_rate_end_speed_mps, got "
+                             f"{self.constant_drag_end_speed_mps} and {self.heat_rate_end_speed_mps}")
+        if not self.transition_slope_min < self.transition_slope_max:
+            raise ValueError("transition_slope_min must be below transition_slope_max, got "
+                             f"{self.transition_slope_min} and {self.transition_slope_max}")
+        if not self.lateral_deadband_low_speed_mps < self.lateral_deadband_high_speed_mps:
+            raise ValueError("lateral_deadband_low_speed_mps must be below lateral_deadband_high_speed_mps")
+        if self.range_error_gain > 1.0:
+            raise ValueError(f"range_error_gain must be in (0, 1], got {self.range_error_gain}")
+
+    @property
+    def pre_entry_bank_rad(self) -> float:
+        return math.radians(self.pre_entry_bank_deg)
+
+    def pre_entry_sweep_rad(self) -> list[float]:
+        """The sweep grid, equidistant from min to max (both included)."""
+        n = self.pre_entry_sweep_count
+        lo, hi = self.pre_entry_sweep_min_deg, self.pre_entry_sweep_max_deg
+        return [math.radians(lo + (hi - lo) * i / (n - 1)) for i in range(n)]
+
+
+_INTEGER = {"pre_entry_sweep_count"}
+
+
+def default_guidance_parameters_path() -> Path:
+    """``guidance_node/config/guidance_node.yaml`` of this source tree."""
+    return Path(__file__).resolve().parents[1] / "config" / "guidance_node.yaml"
+
+
+def load_guidance_parameters(path: str | Path | None = None) -> GuidanceParameters:
+    """Read and validate a ROS-layout parameter file; every key is required, unknown keys refused."""
+    p = Path(path) if path is not None else default_guidance_parameters_path()
+    top = Section(load_yaml_mapping(p, "guidance parameter"), str(p))
+    top.check_keys(required=[NODE_NAME])
+    node = top.section(NODE_NAME)
+    node.check_keys(required=["ros__parameters"])
+    sec = node.section("ros__parameters")
+    names = [f.name for f in fields(GuidanceParameters)]
+    sec.check_keys(required=names)
+    values = {}
+    for name in names:
+        value = sec.number(name)
+        if name in _INTEGER:
+            raw = sec.data[name]
+            if isinstance(raw, bool) or not isinstance(raw, int):
+                raise sec.error(f"must be an integer, got {raw!r}", key=name)
+            value = int(raw)
+        values[name] = value
+    try:
+        return GuidanceParameters(**values)
+    except ValueError as exc:
+        raise ConfigError(f"{p}: {NODE_NAME}.ros__parameters: {exc}") from None

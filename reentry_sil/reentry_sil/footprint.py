@@ -1,0 +1,245 @@
+"""Footprint: the minimum- and maximum-range flights from an entry point (thesis 4.2).
+
+Two reference drag profiles bound what guidance can reach, both flown closed loop with the
+flight controller (PID, rate limiter) and the flight lateral logic, with no range correction:
+
+* **steep** (minimum range, thesis Fig. 64-65): the upper limit of the corridor less a margin,
+  ``min(heat flux, dynamic pressure, load factor) - upper_margin``, entered with the thesis'
+  70 deg pre-entry bank. Where the limit rises steeply as speed falls (the heat-flux branch), the
+  profile's rise is limited to ``max_drag_rise`` per m/s of speed, which joins the
+  heat-flux branch to the load-factor plateau from below: the thesis' "plateau" smoothing of the
+  curvature jump (L2333-L2344). It ends on the transition line of the largest admissible slope
+  ``c_max`` to the terminal point (thesis L2322-L2325).
+* **shallow** (maximum range, thesis Fig. 61-63): the rotating-Earth ceiling plus a margin
+  (thesis: "lower limitation", ceiling + 0.02 g), ending on the flattest transition to the
+  terminal point. The pre-entry bank is the first of 18, 20, ... 70 deg with which the vehicle
+  does not climb back during pre-entry (thesis L2288-L2303).
+
+The ranges are great-circle ranges from the entry point to the terminal point (the Mach
+trigger). Both flights also report their peaks against the corridor limits: they size the loads
+(thesis L2369-L2371).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from control_node.drag_controller import DragController
+from control_node.parameters import ControlParameters
+from guidance_node.drag_model import specific_energy_jpkg
+from guidance_node.entry_guidance import GuidanceModel
+from guidance_node.lateral import LateralGuidance, heading_error_rad
+from guidance_node.parameters import GuidanceParameters
+from guidance_node.reference_profile import TerminalPoint, terminal_point
+from reentry_common.earth import STANDARD_GRAVITY_MPS2, great_circle_range_m
+from reentry_common.scenario import Scenario
+from reentry_common.vehicle import Vehicle
+from reentry_sim_node.dynamics import EntryDynamics, FlightPoint
+from reentry_sim_node.entry_plant import EntryPlant, PlantSettings
+
+from .closed_loop import guidance_model_for, navigation_pass_through
+
+__all__ = ["FootprintSettings", "BoundaryFlight", "Footprint", "steep_profile", "shallow_profile", "fly_profile",
+           "compute_footprint"]
+
+
+@dataclass(frozen=True)
+class FootprintSettings:
+    """Settings of the two boundary profiles (defaults: docs/guidance_control.md, Footprint)."""
+
+    upper_margin_mps2: float = 2.0  # steep: below the upper limit (thesis: 0.1 g)
+    ceiling_margin_mps2: float = 0.2  # shallow: above the ceiling (thesis: 0.02 g)
+    max_drag_rise_per_mps: float = 0.03  # steep: largest rise of the reference per m/s of speed lost
+    steep_pre_entry_bank_deg: float = 70.0  # thesis L2326
+    shallow_bank_min_deg: float = 18.0  # thesis L2288
+    shallow_bank_max_deg: float = 70.0
+    shallow_bank_step_deg: float = 2.0
+
+
+@dataclass
+class BoundaryFlight:
+    name: str
+    pre_entry_bank_deg: float
+    range_km: float
+    stop_reason: str
+    terminal: FlightPoint
+    peaks: dict
+    points: list
+
+
+@dataclass
+class Footprint:
+    min_range_km: float
+    max_range_km: float
+    steep: BoundaryFlight
+    shallow: BoundaryFlight
+
+
+def _transition_slope_bounds(model: GuidanceModel, term: TerminalPoint, margin: float, v_high: float) -> float:
+    """Largest c of the line through the terminal point staying below the upper limit - margin up to v_high."""
+    c = model.corridor
+    w = c.window(term.speed_mps, v_high)
+    vs = c.velocity_mps[w]
+    e_up = 0.5 * vs * vs + STANDARD_GRAVITY_MPS2 * c.upper_altitude_m[w]
+    d_up = c.upper_drag_mps2[w] - margin
+    ok = (e_up > term.energy_jpkg + 1.0) & np.isfinite(d_up)
+    return float(np.min((d_up[ok] - term.drag_mps2) / (e_up[ok] - term.energy_jpkg)))
+
+
+def steep_profile(model: GuidanceModel, term: TerminalPoint, settings: FootprintSettings, transition_speed_mps: float):
+    """D_ref(V, E) of the minimum-range flight (module docstring)."""
+    c = model.corridor
+    vs = c.velocity_mps
+    upper = c.upper_drag_mps2 - settings.upper_margin_mps2
+    smoothed = upper.copy()
+    for i in range(len(vs) - 2, -1, -1):  # from high to low speed: limit the rise
+        smoothed[i] = min(upper[i], smoothed[i + 1] + settings.max_drag_rise_per_mps * (vs[i + 1] - vs[i]))
+    slope = _transition_slope_bounds(model, term, settings.upper_margin_mps2, transition_speed_mps)
+
+    def reference(speed: float, energy: float) -> float:
+        return min(float(np.interp(speed, vs, smoothed)), term.drag_mps2 + slope * (energy - term.energy_jpkg))
+
+    return reference
+
+
+def shallow_profile(model: GuidanceModel, term: TerminalPoint, settings: FootprintSettings, transition_speed_mps: float,
+                    entry_ramp: tuple[float, float, float] | None = None):
+    """D_ref(V, E) of the maximum-range flight (module docstring).
+
+    Above the transition speed V3 the lower limitation; below it the energy line from the lower
+    limitation at V3 to the terminal point (the thesis' straight join to the final drag, L2236-L2246).
+    ``entry_ramp = (V_PE, D_PE, V')`` replaces the lower limitation on [V', V_PE] by the straight
+    line from (V_PE, D_PE) to (V', lower(V')) that keeps the vehicle from climbing back after
+    pre-entry (thesis L2256-L2282).
+    """
+    c = model.corridor
+    vs = c.velocity_mps
+    lower = c.ceiling_drag_mps2 + settings.ceiling_margin_mps2
+    v3 = transition_speed_mps
+    d3 = max(float(np.interp(v3, vs, lower)), term.drag_mps2)
+    e3 = specific_energy_jpkg(v3, model.drag_model.altitude_for_drag(v3, d3))
+    slope = (d3 - term.drag_mps2) / (e3 - term.energy_jpkg)
+
+    ramp = None
+    if entry_ramp is not None:
+        v_pe, d_pe, v_join = entry_ramp
+        ramp = (v_pe, d_pe, v_join, float(np.interp(v_join, vs, lower)))
+
+    def reference(speed: float, energy: float) -> float:
+        if ramp is not None and speed > ramp[2]:
+            v_pe, d_pe, v_join, d_join = ramp
+            return d_join + (d_pe - d_join) * min(1.0, (speed - v_join) / (v_pe - v_join))
+        if speed > v3:
+            return float(np.interp(speed, vs, lower))
+        return term.drag_mps2 + slope * (energy - term.energy_jpkg)
+
+    return reference
+
+
+def _climb_back(points: list[FlightPoint], q_end: float, reference) -> tuple[float, float, float] | None:
+    """(V_PE, D_PE, V') of the thesis' reshaping if the vehicle climbed back after pre-entry, else None.
+
+    V_PE and D_PE: speed and drag at the end of pre-entry; V_out: speed where, after its highest
+    point past pre-entry, the vehicle's drag is back on the reference; V' = V_out - (V_PE - V_out)/10.
+    """
+    i_pe = next((i for i, p in enumerate(points) if p.dynamic_pressure_pa >= q_end), None)
+    if i_pe is None:
+        return None
+    pe = points[i_pe]
+    after = points[i_pe:]
+    i_top = max(range(len(after)), key=lambda i: after[i].altitude_m)
+    if after[i_top].altitude_m <= pe.altitude_m:
+        return None
+    v_out = next((p.speed_mps for p in after[i_top:]
+                  if p.drag_mps2 >= reference(p.speed_mps, specific_energy_jpkg(p.speed_mps, p.altitude_m))),
+                 after[-1].speed_mps)
+    return pe.speed_mps, pe.drag_mps2, v_out - (pe.speed_mps - v_out) / 10.0
+
+
+def fly_profile(scenario: Scenario, vehicle: Vehicle, model: GuidanceModel, reference, pre_entry_bank_rad: float,
+                guidance_params: GuidanceParameters, control_params: ControlParameters,
+                plant_settings: PlantSettings, stop_after_pre_entry: bool = False) -> tuple[list[FlightPoint], str]:
+    """Fly a fixed drag profile: pre-entry bank hold, then the PID; lateral sign as in flight."""
+    plant = EntryPlant(EntryDynamics(vehicle), scenario, plant_settings)
+    lateral = LateralGuidance(guidance_params)
+    target = scenario.target
+    dt = plant_settings.gnc_step_s
+    point = plant.flight_point()
+    points = [point]
+    controller = None
+    pre_entry = True
+    while not plant.stopped:
+        nav = navigation_pass_through(plant, point)
+        sign, _ = lateral.update(nav.speed_mps, heading_error_rad(nav.latitude_rad, nav.longitude_rad, nav.heading_rad,
+                                                                 target.latitude_rad, target.longitude_rad))
+        if controller is None:
+            controller = DragController(control_params, math.copysign(pre_entry_bank_rad, sign))
+        if pre_entry and nav.dynamic_pressure_pa >= guidance_params.pre_entry_end_dynamic_pressure_pa:
+            pre_entry = False
+            if stop_after_pre_entry:
+                break
+        if pre_entry:
+            cmd = controller.hold(pre_entry_bank_rad, sign, dt)
+        else:
+            ref = reference(nav.speed_mps, specific_energy_jpkg(nav.speed_mps, nav.altitude_m))
+            cmd = controller.update(ref, nav.drag_mps2, nav.dynamic_pressure_pa, sign, dt)
+        point = plant.step(cmd.bank_rad)
+        points.append(point)
+    return points, plant.stop_reason
+
+
+def _peaks(points: list[FlightPoint]) -> dict:
+    return {
+        "heat_flux_wpm2": max(p.heat_flux_wpm2 for p in points),
+        "dynamic_pressure_pa": max(p.dynamic_pressure_pa for p in points),
+        "load_factor_g": max(p.load_factor_g for p in points),
+    }
+
+
+def _flight(name, scenario, points, stop, bank_rad) -> BoundaryFlight:
+    e = scenario.eip
+    last = points[-1]
+    rng = great_circle_range_m(e.latitude_rad, e.longitude_rad, last.latitude_rad, last.longitude_rad)
+    return BoundaryFlight(name, math.degrees(bank_rad), rng / 1000.0, stop, last, _peaks(points), points)
+
+
+def compute_footprint(
+    scenario: Scenario,
+    vehicle: Vehicle,
+    guidance_params: GuidanceParameters = GuidanceParameters(),
+    control_params: ControlParameters = ControlParameters(),
+    plant_settings: PlantSettings = PlantSettings(),
+    settings: FootprintSettings = FootprintSettings(),
+    model: GuidanceModel | None = None,
+) -> Footprint:
+    """Fly the steep and shallow boundary profiles; return the range band."""
+    model = model if model is not None else guidance_model_for(scenario, vehicle)
+    t = scenario.target
+    # The terminal point as the guidance sees it (its thesis check may move the altitude).
+    term = terminal_point(model.drag_model, model.corridor, t.mach, t.altitude_m,
+                          float(np.max(model.corridor.pressure_load_drag_mps2)))
+    args = (guidance_params, control_params, plant_settings)
+
+    steep_bank = math.radians(settings.steep_pre_entry_bank_deg)
+    v3 = guidance_params.constant_drag_end_speed_mps
+    pts, stop = fly_profile(scenario, vehicle, model, steep_profile(model, term, settings, v3), steep_bank, *args)
+    steep = _flight("steep", scenario, pts, stop, steep_bank)
+
+    shallow_ref = shallow_profile(model, term, settings, v3)
+    n = int(round((settings.shallow_bank_max_deg - settings.shallow_bank_min_deg) / settings.shallow_bank_step_deg))
+    banks = [math.radians(settings.shallow_bank_min_deg + i * settings.shallow_bank_step_deg) for i in range(n + 1)]
+    shallow_bank = banks[0]  # the thesis keeps the first bank also when every one climbs
+    for bank in banks:
+        pre, _ = fly_profile(scenario, vehicle, model, shallow_ref, bank, *args, stop_after_pre_entry=True)
+        if not any(p.flight_path_angle_rad > 0.0 for p in pre):
+            shallow_bank = bank
+            break
+    pts, stop = fly_profile(scenario, vehicle, model, shallow_ref, shallow_bank, *args)
+    ramp = _climb_back(pts, guidance_params.pre_entry_end_dynamic_pressure_pa, shallow_ref)
+    if ramp is not None:
+        shallow_ref = shallow_profile(model, term, settings, v3, entry_ramp=ramp)
+        pts, stop = fly_profile(scenario, vehicle, model, shallow_ref, shallow_bank, *args)
+    shallow = _flight("shallow", scenario, pts, stop, shallow_bank)
+    return Footprint(steep.range_km, shallow.range_km, steep, shallow)

@@ -1,0 +1,74 @@
+"""Pre-flight planning: the pre-entry bank sweep (thesis 3.1 and 3.5, L1485-L1488, L1824-L1829).
+
+For each bank of the grid (default 11 values from 10 to 70 deg) a fast simulation flies the
+pre-entry phase with that bank held (the real guidance and controller in the loop, so the
+lateral sign logic is the flight one) up to the end of pre-entry (q = 478.8 Pa). There the
+guidance predicts the range of its initial reference profile from the current state; the bank
+kept is the one with the least ``|R_togo - R_pred|``, the range error the in-flight correction
+would have to remove. Each candidate costs the ~300 steps of pre-entry, not a whole flight.
+
+A bank too small for the entry lets the vehicle climb back in pre-entry (a skip, "returns in
+ceiling", thesis L2288-L2303): such candidates are refused, whatever their range error,
+because guidance takes over from an uncontrollable, lofting state.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from control_node.parameters import ControlParameters
+from guidance_node.entry_guidance import GuidanceModel
+from guidance_node.parameters import GuidanceParameters
+from reentry_common.scenario import Scenario
+from reentry_common.vehicle import Vehicle
+from reentry_sim_node.entry_plant import PlantSettings
+
+from .closed_loop import fly_closed_loop, guidance_model_for
+
+__all__ = ["SweepCandidate", "PreEntryPlan", "plan_pre_entry_bank"]
+
+
+@dataclass(frozen=True)
+class SweepCandidate:
+    bank_rad: float
+    range_error_m: float  # R_togo - R_pred at the end of pre-entry (nan: pre-entry never ended)
+    handover_speed_mps: float
+    handover_time_s: float
+    climbed: bool  # the flight-path angle turned positive during pre-entry (a skip)
+
+
+@dataclass(frozen=True)
+class PreEntryPlan:
+    bank_rad: float
+    candidates: tuple[SweepCandidate, ...]
+
+    @property
+    def chosen(self) -> SweepCandidate:
+        return next(c for c in self.candidates if c.bank_rad == self.bank_rad)
+
+
+def plan_pre_entry_bank(
+    scenario: Scenario,
+    vehicle: Vehicle,
+    guidance_params: GuidanceParameters = GuidanceParameters(),
+    control_params: ControlParameters = ControlParameters(),
+    plant_settings: PlantSettings = PlantSettings(),
+    model: GuidanceModel | None = None,
+) -> PreEntryPlan:
+    """Sweep the pre-entry bank; keep the least predicted range error at the end of pre-entry."""
+    model = model if model is not None else guidance_model_for(scenario, vehicle)
+    candidates = []
+    for bank in guidance_params.pre_entry_sweep_rad():
+        r = fly_closed_loop(scenario, vehicle, guidance_params, control_params, plant_settings,
+                            pre_entry_bank_rad=bank, model=model, stop_at_handover=True)
+        climbed = any(p.flight_path_angle_rad > 0.0 for p in r.points)
+        if r.handover is None:
+            candidates.append(SweepCandidate(bank, math.nan, math.nan, math.nan, climbed))
+        else:
+            candidates.append(SweepCandidate(bank, r.handover.range_error_m, r.points[-1].speed_mps,
+                                             r.points[-1].time_s, climbed))
+    valid = [c for c in candidates if math.isfinite(c.range_error_m) and not c.climbed]
+    if not valid:
+        raise RuntimeError("no pre-entry bank of the sweep reaches the end of pre-entry without climbing")
+    best = min(valid, key=lambda c: abs(c.range_error_m))
+    return PreEntryPlan(best.bank_rad, tuple(candidates))

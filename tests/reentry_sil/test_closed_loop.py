@@ -1,0 +1,96 @@
+"""Closed-loop acceptance (issue 3): every scenario meets the thesis specification with ONE parameter set.
+
+The parameter set is the shipped one (the two ROS parameter files), loaded once for all cases. Each
+case plans the pre-entry bank (sweep), flies closed loop and is judged by the report's own rules
+(reentry_sil.report: range error, miss distance, velocity and altitude errors, corridor limits,
+bank rate), against the thesis' numbers (range < 10 km, velocity < 0.2 %, altitude < 3 %) and this
+project's miss distance < 10 km.
+"""
+import math
+
+import pytest
+
+from control_node.parameters import load_control_parameters
+from guidance_node.parameters import load_guidance_parameters
+from reentry_common.scenario import load_scenario
+from reentry_common.vehicle import load_vehicle
+from reentry_sil.closed_loop import fly_closed_loop, guidance_model_for
+from reentry_sil.footprint import compute_footprint
+from reentry_sil.planning import plan_pre_entry_bank
+from reentry_sil.report import build_report
+from reentry_sim_node.entry_plant import PlantSettings
+
+SCENARIOS = ["ixv_nominal", "ixv_short_range", "ixv_medium_range", "ixv_long_range", "atlantic_southeast",
+             "tasman_heading_omitted"]
+GP = load_guidance_parameters()
+CP = load_control_parameters()
+
+
+@pytest.fixture(scope="module")
+def vehicle():
+    return load_vehicle()
+
+
+def _fly(repo, name, vehicle):
+    sc = load_scenario(repo / "scenarios" / f"{name}.yaml")
+    model = guidance_model_for(sc, vehicle)
+    plan = plan_pre_entry_bank(sc, vehicle, GP, CP, model=model)
+    result = fly_closed_loop(sc, vehicle, GP, CP, pre_entry_bank_rad=plan.bank_rad, model=model)
+    report = build_report(sc, vehicle, PlantSettings(), result.points, result.stop_reason, {}, 0.0,
+                          CP.bank_rate_limit_deg_s)
+    return sc, result, report
+
+
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_scenario_meets_the_specification(repo, vehicle, name):
+    """Thesis spec + miss distance, no corridor limit exceeded, bank rate within 12 deg/s, at the Mach trigger."""
+    sc, result, report = _fly(repo, name, vehicle)
+    t = report["terminal"]
+    e = t["errors"]
+    assert result.stop_reason == "mach_trigger"
+    assert t["mach"] == pytest.approx(1.5, abs=1e-9)
+    assert abs(e["range_km"]) < 10.0, e
+    assert e["miss_distance_km"] < 10.0, e
+    assert abs(e["velocity_pct"]) < 0.2, e
+    assert abs(e["altitude_pct"]) < 3.0, e
+    assert t["limits_exceeded"] == [], t["peaks"]
+    assert t["peaks"]["bank_rate_deg_s"] <= CP.bank_rate_limit_deg_s + 1e-9
+    assert all(abs(p.bank_rad) <= math.radians(90.0) + 1e-12 for p in result.points)
+    assert t["meets_spec"]
+    phases = [g.phase for g in result.guidance]
+    assert phases[0] == "pre_entry" and phases[-1] == "transition"
+    assert sorted(set(phases), key=phases.index) == ["pre_entry", "heat_rate", "constant_drag", "transition"]
+
+
+def test_ixv_footprint_covers_the_thesis_band(repo, vehicle):
+    """Thesis Tables 24-25 (4631-7634 km): the steep flight reaches <= 4600 km and the shallow >= 7700 km,
+    both ending at the Mach trigger; the steep flight, the one at the upper limit, exceeds no corridor limit."""
+    sc = load_scenario(repo / "scenarios" / "ixv_nominal.yaml")
+    fp = compute_footprint(sc, vehicle, GP, CP)
+    assert fp.min_range_km <= 4600.0
+    assert fp.max_range_km >= 7700.0
+    assert fp.steep.stop_reason == fp.shallow.stop_reason == "mach_trigger"
+    lim = vehicle.limits
+    for flight in (fp.steep, fp.shallow):
+        assert flight.peaks["heat_flux_wpm2"] <= lim.heat_flux_wpm2
+        assert flight.peaks["dynamic_pressure_pa"] <= lim.dynamic_pressure_pa
+        assert flight.peaks["load_factor_g"] <= lim.load_factor_g
+    assert fp.min_range_km < sc.range_to_target_m / 1000.0 < fp.max_range_km
+
+
+def test_pre_entry_sweep_refuses_skipping_banks(repo, vehicle):
+    """The 10 deg pre-entry bank makes the IXV climb back (skip) in pre-entry: it is never chosen there."""
+    sc = load_scenario(repo / "scenarios" / "ixv_nominal.yaml")
+    plan = plan_pre_entry_bank(sc, vehicle, GP, CP)
+    ten = plan.candidates[0]
+    assert math.degrees(ten.bank_rad) == pytest.approx(10.0) and ten.climbed
+    assert plan.bank_rad != ten.bank_rad
+    assert len(plan.candidates) == 11
+
+
+def test_closed_loop_is_deterministic(repo, vehicle):
+    """Two flights of the same case give identical trajectories (no randomness, no wall-clock dependence)."""
+    a = _fly(repo, "ixv_nominal", vehicle)[1]
+    b = _fly(repo, "ixv_nominal", vehicle)[1]
+    assert [p.bank_rad for p in a.points] == [p.bank_rad for p in b.points]
+    assert a.points[-1] == b.points[-1]
