@@ -1,0 +1,244 @@
+"""reentry_sim_node: the truth plant as a ROS 2 node, in lockstep with the flight software.
+
+Publishes ``/clock`` and the truth topics of step k, waits for the bank
+command stamped k, integrates to k + 1 and publishes again, until the
+triggered Mach (or another stop condition). The plant is the clock source, so
+its own timers run on the steady clock; every other node runs on the sim time
+it publishes (``use_sim_time``).
+"""
+from __future__ import annotations
+
+import math
+import sys
+import time
+from dataclasses import dataclass
+
+from reentry_common.config import ConfigError
+from reentry_common.lockstep import contract_outputs, missing_subscribers
+from reentry_common.messages import fill_imu, fill_odometry, fill_vector3_stamped, read_vector3_stamped, set_stamp, set_time
+from reentry_common.node_parameters import declare_dataclass_parameters, describe
+from reentry_common.ros import Node, ParameterDescriptor, message_type, rclpy
+from reentry_common.ros import clock as ros_clock
+from reentry_common.scenario import load_scenario
+from reentry_common.topics import PLANT, TOPICS, topic
+from reentry_common.vehicle import load_vehicle
+
+from .corridor_monitor import corridor_statuses
+from .dynamics import EntryDynamics
+from .entry_plant import EntryPlant, PlantSettings, StopReason
+from .truth_outputs import truth_outputs
+
+__all__ = ["SimNodeParameters", "ReentrySimNode", "main"]
+
+
+@dataclass(frozen=True)
+class SimNodeParameters:
+    scenario_file: str = describe("", "scenario YAML: entry interface and target (required)")
+    vehicle_file: str = describe("", "vehicle YAML; empty: the scenario's, else the shipped IXV-like vehicle")
+    gnc_step_s: float = describe(1.0, "GNC step [s]: one plant step per bank command")
+    rk4_substeps: int = describe(1, "RK4 steps per GNC step")
+    real_time_factor: float = describe(0.0, "0: as fast as possible; 1: wall-clock; N: N times faster")
+    command_timeout_s: float = describe(10.0, "wall-clock wait [s] for the bank command of a step")
+    on_missing_command: str = describe("abort", "abort: stop with an error; hold: log and fly the last command")
+    start_timeout_s: float = describe(30.0, "wall-clock wait [s] for the flight software to subscribe")
+    altitude_floor_m: float = describe(5000.0, "stop below this geodetic altitude [m]")
+    max_time_s: float = describe(6000.0, "stop at this flight time [s]")
+    radiative_heating: bool = describe(False, "add Tauber-Sutton radiative heat flux (above 9 km/s)")
+    corridor_warn_margin: float = describe(0.1, "WARN when less than this fraction of a limit is left")
+
+    def __post_init__(self):
+        if not self.scenario_file:
+            raise ValueError("scenario_file is required (a scenario YAML path)")
+        for name in ("gnc_step_s", "command_timeout_s", "start_timeout_s", "max_time_s"):
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0.0):
+                raise ValueError(f"{name} must be a positive number, got {value!r}")
+        if not (isinstance(self.rk4_substeps, int) and self.rk4_substeps >= 1):
+            raise ValueError(f"rk4_substeps must be an integer >= 1, got {self.rk4_substeps!r}")
+        if not (math.isfinite(self.real_time_factor) and self.real_time_factor >= 0.0):
+            raise ValueError(f"real_time_factor must be >= 0, got {self.real_time_factor!r}")
+        if self.on_missing_command not in ("abort", "hold"):
+            raise ValueError(f"on_missing_command must be 'abort' or 'hold', got {self.on_missing_command!r}")
+        if not 0.0 <= self.corridor_warn_margin < 1.0:
+            raise ValueError(f"corridor_warn_margin must be in [0, 1), got {self.corridor_warn_margin!r}")
+
+
+_WAITING, _RUNNING, _DONE = "waiting", "running", "done"
+
+
+class ReentrySimNode(Node):
+    def __init__(self, **kwargs):
+        super().__init__(PLANT, **kwargs)
+        self.params = declare_dataclass_parameters(self, SimNodeParameters, ParameterDescriptor, read_only=True)
+        p = self.params
+        scenario = load_scenario(p.scenario_file)
+        vehicle = load_vehicle(p.vehicle_file or scenario.vehicle_path)
+        self.vehicle = vehicle
+        settings = PlantSettings(gnc_step_s=p.gnc_step_s, rk4_substeps=p.rk4_substeps,
+                                 altitude_floor_m=p.altitude_floor_m, max_time_s=p.max_time_s)
+        self.plant = EntryPlant(EntryDynamics(vehicle, radiative_heating=p.radiative_heating), scenario, settings)
+
+        self._pub = {t.name: self.create_publisher(message_type(t.type), t.name, t.depth)
+                     for t in TOPICS if t.publisher == PLANT}
+        self._types = {t.name: message_type(t.type) for t in TOPICS if t.publisher == PLANT}
+        cmd = topic("/control/bank_command")
+        self.create_subscription(message_type(cmd.type), cmd.name, self._on_bank_command, cmd.depth)
+        self._outputs = contract_outputs(PLANT)
+        # The plant is the clock source: its own polling runs on the steady clock, whatever use_sim_time says.
+        self._ticker = self.create_timer(0.005, self._tick, clock=ros_clock.Clock(clock_type=ros_clock.ClockType.STEADY_TIME))
+
+        self._state = _WAITING
+        self._created = time.monotonic()
+        self._published_at = 0.0
+        self._due_at: float | None = None  # wall time of the next publication (real-time factor)
+        self._wall_start = 0.0
+        self._step_ns = 0
+        self._last_bank = 0.0
+        self.exit_code = 0
+        self.failure: str | None = None
+        self.steps_published = 0
+
+    # -- lockstep -----------------------------------------------------------------------------
+    @property
+    def done(self) -> bool:
+        return self._state == _DONE
+
+    def _stamp_ns(self) -> int:
+        if self.plant.stop_reason == StopReason.RUNNING:
+            return self.plant.step_index * int(round(self.params.gnc_step_s * 1e9))
+        return int(round(self.plant.time_s * 1e9))
+
+    def _tick(self):
+        now = time.monotonic()
+        if self._state == _WAITING:
+            missing = missing_subscribers(self, self._outputs)
+            if not missing:
+                self._state = _RUNNING
+                self._wall_start = now
+                self._publish_step()
+            elif now - self._created > self.params.start_timeout_s:
+                self._fail(f"the flight software did not subscribe within {self.params.start_timeout_s:g} s "
+                           f"(missing {', '.join(missing)}): are the nodes running, on the same ROS_DOMAIN_ID?")
+        elif self._state == _RUNNING:
+            if self._due_at is not None:
+                if now >= self._due_at:
+                    self._due_at = None
+                    self._publish_step()
+            elif now - self._published_at > self.params.command_timeout_s:
+                self._on_missing_command()
+
+    def _on_missing_command(self):
+        t = self._step_ns / 1e9
+        if self.params.on_missing_command == "hold" and not self.plant.stopped:
+            self.get_logger().warning(
+                f"no bank command for t = {t:g} s within {self.params.command_timeout_s:g} s: "
+                f"holding the last command ({math.degrees(self._last_bank):.2f} deg)")
+            self._advance(self._last_bank)
+        else:
+            self._fail(f"no bank command for t = {t:g} s within {self.params.command_timeout_s:g} s: "
+                       "control_node did not answer (is it running, same ROS_DOMAIN_ID?)")
+
+    def _on_bank_command(self, msg):
+        if self._state != _RUNNING or self._due_at is not None:
+            return
+        stamp, bank, _, _ = read_vector3_stamped(msg)
+        if stamp != self._step_ns:
+            return  # not the command of the step being flown
+        if self.plant.stopped:
+            self._finish()
+            return
+        self._advance(bank)
+
+    def _advance(self, bank_rad: float):
+        self._last_bank = bank_rad
+        self.plant.step(bank_rad)
+        if self.params.real_time_factor > 0.0:
+            due = self._wall_start + self.plant.time_s / self.params.real_time_factor
+            if due > time.monotonic():
+                self._due_at = due
+                return
+        self._publish_step()
+
+    def _finish(self):
+        reason = self.plant.stop_reason
+        level = self.get_logger().info if reason == StopReason.MACH_TRIGGER else self.get_logger().warning
+        level(f"flight ended at t = {self.plant.time_s:.3f} s: {StopReason.DESCRIPTIONS.get(reason, reason)}")
+        self._state = _DONE
+
+    def _fail(self, message: str):
+        self.get_logger().error(message)
+        self.failure = message
+        self.exit_code = 1
+        self._state = _DONE
+
+    # -- outputs ------------------------------------------------------------------------------
+    def _publish_step(self):
+        t_ns = self._step_ns = self._stamp_ns()
+        out = truth_outputs(self.plant.dynamics, self.plant.time_s, self.plant.state, self.plant.bank_rad)
+        fp = out.flight
+        types, pub = self._types, self._pub
+
+        clock = types["/clock"]()
+        set_time(clock.clock, t_ns)
+        pub["/clock"].publish(clock)
+        pub["/sim/odometry"].publish(
+            fill_odometry(types["/sim/odometry"](), t_ns, out.position_ecef_m, out.orientation_xyzw, out.velocity_body_mps))
+        pub["/sim/imu"].publish(fill_imu(types["/sim/imu"](), t_ns, out.orientation_xyzw, out.specific_force_body_mps2))
+        fix = types["/sim/navsat"]()
+        set_stamp(fix, t_ns, "earth")
+        fix.latitude, fix.longitude, fix.altitude = math.degrees(fp.latitude_rad), math.degrees(fp.longitude_rad), fp.altitude_m
+        fix.status.status = type(fix.status).STATUS_FIX
+        fix.position_covariance_type = type(fix).COVARIANCE_TYPE_UNKNOWN
+        pub["/sim/navsat"].publish(fix)
+        v3 = types["/sim/flight_path"]
+        pub["/sim/flight_path"].publish(fill_vector3_stamped(v3(), t_ns, fp.speed_mps, fp.flight_path_angle_rad, fp.heading_rad))
+        pub["/sim/aero"].publish(fill_vector3_stamped(v3(), t_ns, fp.mach, fp.alpha_rad, fp.bank_rad))
+        pub["/sim/loads"].publish(fill_vector3_stamped(v3(), t_ns, fp.drag_mps2, fp.dynamic_pressure_pa, fp.load_factor_g))
+        pub["/sim/heating"].publish(fill_vector3_stamped(v3(), t_ns, fp.heat_flux_wpm2, fp.heat_load_jpm2, fp.lift_mps2))
+        pub["/sim/corridor"].publish(self._corridor_message(t_ns, fp))
+        self._published_at = time.monotonic()
+        self.steps_published += 1
+
+    def _corridor_message(self, t_ns, fp):
+        array_type = self._types["/sim/corridor"]
+        msg = array_type()
+        set_stamp(msg, t_ns)
+        status_type = message_type("diagnostic_msgs/msg/DiagnosticStatus")
+        kv_type = message_type("diagnostic_msgs/msg/KeyValue")
+        levels = (status_type.OK, status_type.WARN, status_type.ERROR)
+        statuses = []
+        for s in corridor_statuses(fp, self.vehicle.limits, self.params.corridor_warn_margin):
+            st = status_type()
+            st.level = levels[s.level]
+            st.name = f"corridor/{s.name}"
+            st.message = s.message
+            st.hardware_id = PLANT
+            st.values = [kv_type(key=k, value=v) for k, v in (
+                ("value", f"{s.value:.6g}"), ("limit", f"{s.limit:.6g}"), ("margin", f"{s.margin:.4f}"), ("unit", s.unit))]
+            statuses.append(st)
+        msg.status = statuses
+        return msg
+
+
+def main(args=None) -> int:
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = ReentrySimNode()
+        while rclpy.ok() and not node.done:
+            rclpy.spin_once(node, timeout_sec=0.1)
+        return node.exit_code
+    except ConfigError as exc:
+        print(f"{PLANT}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+    finally:
+        if node is not None:
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
