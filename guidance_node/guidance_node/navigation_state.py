@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-__all__ = ["NavigationState"]
+__all__ = ["NavigationState", "navigation_state_from_solution"]
 
 
 class NavigationState(NamedTuple):
@@ -25,3 +25,23 @@ class NavigationState(NamedTuple):
     heading_rad: float  # clockwise from north
     drag_mps2: float
     dynamic_pressure_pa: float
+
+
+def navigation_state_from_solution(solution, atmosphere) -> NavigationState:
+    """The guidance's inputs from the navigation solution (``reentry_common.navigation_solution``).
+
+    The dynamic pressure is estimated from the navigated altitude and speed with the onboard
+    US76 model, ``q = rho(h) V^2 / 2``.
+    """
+    rho, _ = atmosphere.density_and_speed_of_sound(solution.altitude_m)
+    return NavigationState(
+        time_s=solution.time_s,
+        latitude_rad=solution.latitude_rad,
+        longitude_rad=solution.longitude_rad,
+        altitude_m=solution.altitude_m,
+        speed_mps=solution.speed_mps,
+        flight_path_angle_rad=solution.flight_path_angle_rad,
+        heading_rad=solution.heading_rad,
+        drag_mps2=solution.drag_mps2,
+        dynamic_pressure_pa=0.5 * rho * solution.speed_mps * solution.speed_mps,
+    )

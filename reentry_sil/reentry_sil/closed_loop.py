@@ -2,9 +2,9 @@
 
 Each 1 s GNC step:
 
-1. navigation: the plant's ECI position and velocity turned into geodetic, Earth-relative terms
-   (``reentry_common.earth.earth_relative_state``), the sensed drag acceleration, and the
-   dynamic pressure from the navigated altitude in US76 (a pass-through: perfect navigation);
+1. navigation: the plant's truth in the contract's frames turned back into the navigation solution
+   (geodetic, Earth-relative terms, the sensed drag), and the dynamic pressure from the navigated
+   altitude in US76 (a pass-through: perfect navigation, the nodes' path);
 2. guidance: :meth:`guidance_node.EntryGuidance.update` -> drag reference, bank sign (or the
    pre-entry bank to hold);
 3. control: :meth:`control_node.DragController.update` (or ``hold``) -> rate-limited bank;
@@ -23,34 +23,26 @@ from control_node.drag_controller import BankCommand, DragController
 from control_node.parameters import ControlParameters
 from guidance_node.entry_guidance import EntryGuidance, GuidanceModel, GuidanceOutput, GuidanceTarget, Phase, \
     build_guidance_model
-from guidance_node.navigation_state import NavigationState
+from guidance_node.navigation_state import NavigationState, navigation_state_from_solution
 from guidance_node.parameters import GuidanceParameters
-from reentry_common.earth import earth_relative_state
+from reentry_common.navigation_solution import navigation_solution_from_body
 from reentry_common.scenario import Scenario
 from reentry_common.vehicle import Vehicle
 from reentry_sim_node.dynamics import EntryDynamics, FlightPoint
 from reentry_sim_node.entry_plant import EntryPlant, PlantSettings
+from reentry_sim_node.truth_outputs import truth_outputs
 
 __all__ = ["ClosedLoopResult", "navigation_pass_through", "guidance_target", "guidance_model_for", "fly_closed_loop"]
 
 
-def navigation_pass_through(plant: EntryPlant, point: FlightPoint) -> NavigationState:
-    """Perfect navigation: the navigated state from the plant's ECI state and the sensed drag."""
-    dyn = plant.dynamics
-    s = plant.state
-    rel = earth_relative_state(dyn.earth, plant.time_s, s[0:3], s[3:6])
-    rho, _ = dyn.atmosphere.density_and_speed_of_sound(rel.altitude_m)
-    return NavigationState(
-        time_s=plant.time_s,
-        latitude_rad=rel.latitude_rad,
-        longitude_rad=rel.longitude_rad,
-        altitude_m=rel.altitude_m,
-        speed_mps=rel.speed_mps,
-        flight_path_angle_rad=rel.flight_path_angle_rad,
-        heading_rad=rel.heading_rad,
-        drag_mps2=point.drag_mps2,  # the accelerometer's drag component
-        dynamic_pressure_pa=0.5 * rho * rel.speed_mps * rel.speed_mps,
-    )
+def navigation_pass_through(plant: EntryPlant) -> NavigationState:
+    """Perfect navigation, by the same path as the nodes: the plant's truth outputs in the contract's
+    frames (ECEF position, body attitude and velocity, body specific force), the navigation solution
+    rebuilt from them, and the guidance's inputs from that (so a node run flies the same numbers)."""
+    out = truth_outputs(plant.dynamics, plant.time_s, plant.state, plant.bank_rad)
+    solution = navigation_solution_from_body(plant.time_s, out.position_ecef_m, out.orientation_xyzw,
+                                             out.velocity_body_mps, out.specific_force_body_mps2, plant.dynamics.earth)
+    return navigation_state_from_solution(solution, plant.dynamics.atmosphere)
 
 
 def guidance_target(scenario: Scenario) -> GuidanceTarget:
@@ -99,7 +91,7 @@ def fly_closed_loop(
     controller: DragController | None = None
     handover = None
     while not plant.stopped:
-        nav = navigation_pass_through(plant, point)
+        nav = navigation_pass_through(plant)
         out = guidance.update(nav)
         if controller is None:
             controller = DragController(control_params, math.copysign(guidance.pre_entry_bank_rad, out.bank_sign))

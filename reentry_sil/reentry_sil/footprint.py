@@ -171,7 +171,7 @@ def fly_profile(scenario: Scenario, vehicle: Vehicle, model: GuidanceModel, refe
     controller = None
     pre_entry = True
     while not plant.stopped:
-        nav = navigation_pass_through(plant, point)
+        nav = navigation_pass_through(plant)
         sign, _ = lateral.update(nav.speed_mps, heading_error_rad(nav.latitude_rad, nav.longitude_rad, nav.heading_rad,
                                                                  target.latitude_rad, target.longitude_rad))
         if controller is None:

@@ -173,14 +173,19 @@ class EntryDynamics:
 
     def flight_point(self, t: float, s: Sequence[float], bank_rad: float) -> FlightPoint:
         """The flight quantities of a state (not on the hot path)."""
+        return self.flight_point_and_aero_acceleration(t, s, bank_rad)[0]
+
+    def flight_point_and_aero_acceleration(self, t: float, s: Sequence[float], bank_rad: float):
+        """(flight point, aerodynamic acceleration in ECI [m/s^2]) of a state."""
         ax, ay, az, q_dot, aux = self._accelerations(s, math.cos(bank_rad), math.sin(bank_rad))
         rel: EarthRelativeState = earth_relative_state(self.earth, t, s[0:3], s[3:6])
         gx, gy, gz = gravity_eci(self.earth, s[0], s[1], s[2])
+        aero = (ax - gx, ay - gy, az - gz)
         if aux is None:
             rho = mach = alpha = cl = cd = drag = lift = 0.0
         else:
             _, _, _, rho, mach, alpha, cl, cd, drag, lift = aux
-        return FlightPoint(
+        point = FlightPoint(
             time_s=t,
             latitude_rad=rel.latitude_rad,
             longitude_rad=rel.longitude_rad,
@@ -204,3 +209,4 @@ class EntryDynamics:
             gravity_mps2=math.sqrt(gx * gx + gy * gy + gz * gz),
             radius_m=math.sqrt(s[0] ** 2 + s[1] ** 2 + s[2] ** 2),
         )
+        return point, aero

@@ -5,10 +5,7 @@ import math
 from dataclasses import dataclass
 from typing import Sequence
 
-import numpy as np
-
-from reentry_common.earth import gravity_eci
-from reentry_common.frames import body_rotation, eci_to_ecef
+from reentry_common.frames import body_axes, eci_to_ecef, quaternion_from_axes, rotate_inverse
 
 from .dynamics import EntryDynamics, FlightPoint
 
@@ -27,24 +24,20 @@ class TruthOutputs:
 def truth_outputs(dynamics: EntryDynamics, t: float, state: Sequence[float], bank_rad: float) -> TruthOutputs:
     """Truth state of ``state`` (ECI) at time ``t`` with the bank held, as the topics carry it."""
     earth = dynamics.earth
-    fp = dynamics.flight_point(t, state, bank_rad)
+    fp, aero_eci = dynamics.flight_point_and_aero_acceleration(t, state, bank_rad)
     w = earth.rotation_rate_rps
     r_eci = state[0:3]
     v_rel_eci = (state[3] + w * state[1], state[4] - w * state[0], state[5])
-    gx, gy, gz = gravity_eci(earth, *r_eci)
-    d = dynamics.derivatives(state, math.cos(bank_rad), math.sin(bank_rad))
-    aero_eci = (d[3] - gx, d[4] - gy, d[5] - gz)
     r = eci_to_ecef(earth, t, r_eci)
     v = eci_to_ecef(earth, t, v_rel_eci)
     f = eci_to_ecef(earth, t, aero_eci)
     lat, lon = fp.latitude_rad, fp.longitude_rad
     up = (math.cos(lat) * math.cos(lon), math.cos(lat) * math.sin(lon), math.sin(lat))
-    rot = body_rotation(v, up, fp.alpha_rad, bank_rad)
-    inv = rot.inv()
+    q = quaternion_from_axes(*body_axes(v, up, fp.alpha_rad, bank_rad))
     return TruthOutputs(
         flight=fp,
-        position_ecef_m=tuple(float(c) for c in r),
-        orientation_xyzw=tuple(float(c) for c in rot.as_quat()),
-        velocity_body_mps=tuple(float(c) for c in inv.apply(np.asarray(v))),
-        specific_force_body_mps2=tuple(float(c) for c in inv.apply(np.asarray(f))),
+        position_ecef_m=r,
+        orientation_xyzw=q,
+        velocity_body_mps=rotate_inverse(q, v),
+        specific_force_body_mps2=rotate_inverse(q, f),
     )

@@ -1,10 +1,10 @@
-"""Truth outputs round trip: the navigation state rebuilt from the contract's frames equals the plant's."""
+"""Truth outputs round trip: the navigation solution rebuilt from the contract's frames equals the plant's."""
 import math
 
 import pytest
 
 from reentry_common.earth import WGS84, eci_state_from_earth_relative
-from reentry_common.navigation_state import navigation_state_from_body
+from reentry_common.navigation_solution import navigation_solution_from_body
 from reentry_common.vehicle import load_vehicle
 from reentry_sim_node.dynamics import EntryDynamics
 from reentry_sim_node.truth_outputs import truth_outputs
@@ -19,7 +19,7 @@ def test_navigation_state_from_truth_topics_matches_the_flight_point(t, bank_deg
                                          math.radians(-1.5), math.radians(80.0))
     bank = math.radians(bank_deg)
     out = truth_outputs(dyn, t, [*r, *v, 0.0], bank)
-    nav = navigation_state_from_body(t, out.position_ecef_m, out.orientation_xyzw, out.velocity_body_mps,
+    nav = navigation_solution_from_body(t, out.position_ecef_m, out.orientation_xyzw, out.velocity_body_mps,
                                      out.specific_force_body_mps2)
     fp = out.flight
     assert nav.latitude_rad == pytest.approx(fp.latitude_rad, abs=1e-12)

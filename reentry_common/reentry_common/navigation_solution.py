@@ -1,4 +1,4 @@
-"""What the flight software knows of the vehicle at a step: the navigation state.
+"""What navigation tells the flight software at a step: the navigation solution.
 
 Built from the navigation topics only (ECEF position, body attitude, Earth-relative
 velocity in the body frame, specific force in the body frame), never from plant
@@ -12,16 +12,14 @@ import math
 from dataclasses import dataclass
 from typing import Sequence
 
-import numpy as np
-from scipy.spatial.transform import Rotation
-
 from .earth import WGS84, EarthModel, geodetic_latitude_altitude, ned_basis
+from .frames import rotate
 
-__all__ = ["NavigationState", "navigation_state_from_body"]
+__all__ = ["NavigationSolution", "navigation_solution_from_body"]
 
 
 @dataclass(frozen=True)
-class NavigationState:
+class NavigationSolution:
     time_s: float
     position_ecef_m: tuple[float, float, float]
     velocity_ecef_mps: tuple[float, float, float]  # Earth-relative, ECEF axes
@@ -39,32 +37,33 @@ class NavigationState:
         return math.sqrt(sum(c * c for c in self.position_ecef_m))
 
 
-def navigation_state_from_body(
+def navigation_solution_from_body(
     time_s: float,
     position_ecef_m: Sequence[float],
     orientation_xyzw: Sequence[float],
     velocity_body_mps: Sequence[float],
     specific_force_body_mps2: Sequence[float],
     earth: EarthModel = WGS84,
-) -> NavigationState:
-    """Navigation state from the contract's Odometry and Imu contents."""
-    rot = Rotation.from_quat(orientation_xyzw)  # base_link -> earth
-    v = rot.apply(np.asarray(velocity_body_mps, dtype=float))
-    f = rot.apply(np.asarray(specific_force_body_mps2, dtype=float))
+) -> NavigationSolution:
+    """Navigation solution from the contract's Odometry and Imu contents."""
+    v = rotate(orientation_xyzw, velocity_body_mps)  # base_link -> earth
+    f = rotate(orientation_xyzw, specific_force_body_mps2)
     x, y, z = (float(c) for c in position_ecef_m)
     lat, h = geodetic_latitude_altitude(earth, math.hypot(x, y), z)
     lon = math.atan2(y, x)
-    north, east, down = (np.asarray(b) for b in ned_basis(lat, lon))
-    speed = float(np.linalg.norm(v))
-    v_hat = v / speed
-    gamma = math.asin(max(-1.0, min(1.0, -float(np.dot(v_hat, down)))))
-    heading = math.atan2(float(np.dot(v, east)), float(np.dot(v, north))) % (2.0 * math.pi)
-    drag = -float(np.dot(f, v_hat))
-    lift = float(np.linalg.norm(f + drag * v_hat))
-    return NavigationState(
+    north, east, down = ned_basis(lat, lon)
+    dot = lambda a, b: a[0] * b[0] + a[1] * b[1] + a[2] * b[2]  # noqa: E731
+    speed = math.sqrt(dot(v, v))
+    v_hat = (v[0] / speed, v[1] / speed, v[2] / speed)
+    gamma = math.asin(max(-1.0, min(1.0, -dot(v_hat, down))))
+    heading = math.atan2(dot(v, east), dot(v, north)) % (2.0 * math.pi)
+    drag = -dot(f, v_hat)
+    across = (f[0] + drag * v_hat[0], f[1] + drag * v_hat[1], f[2] + drag * v_hat[2])
+    lift = math.sqrt(dot(across, across))
+    return NavigationSolution(
         time_s=time_s,
         position_ecef_m=(x, y, z),
-        velocity_ecef_mps=tuple(float(c) for c in v),
+        velocity_ecef_mps=v,
         latitude_rad=lat,
         longitude_rad=lon,
         altitude_m=h,
