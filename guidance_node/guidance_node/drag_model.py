@@ -110,6 +110,7 @@ def eastward_factor_along_great_circle(lat1: float, lon1: float, lat2: float, lo
     if omega < 1e-9:
         return math.cos(lat1) * math.sin(initial_bearing_rad(lat1, lon1, lat2, lon2))
     best = math.inf
+    prev_lat, prev_lon = lat1, lon1
     for i in range(samples):
         t = i / (samples - 1)
         p = (math.sin((1 - t) * omega) * p1 + math.sin(t * omega) * p2) / math.sin(omega)

@@ -23,7 +23,6 @@ Fig. 48-50, evaluated on the corridor grid over the rest of the segment).
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, replace
 from typing import NamedTuple
 

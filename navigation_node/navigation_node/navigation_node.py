@@ -13,11 +13,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from reentry_common.config import ConfigError
+from reentry_common.node_main import run_node
 from reentry_common.lockstep import contract_outputs, when_outputs_heard
 from reentry_common.messages import fill_imu, fill_odometry, read_imu, read_odometry
 from reentry_common.node_parameters import declare_dataclass_parameters, describe
-from reentry_common.ros import Node, ParameterDescriptor, message_type, rclpy
+from reentry_common.ros import Node, ParameterDescriptor, message_type
 from reentry_common.stamp_sync import StampSynchronizer
 from reentry_common.topics import NAVIGATION, topic
 
@@ -48,6 +48,8 @@ class NavigationParameters:
 
 
 class NavigationNode(Node):
+    NODE_NAME = NAVIGATION
+
     def __init__(self, **kwargs):
         super().__init__(NAVIGATION, **kwargs)
         self.params = declare_dataclass_parameters(self, NavigationParameters, ParameterDescriptor, read_only=True)
@@ -82,22 +84,7 @@ class NavigationNode(Node):
 
 
 def main(args=None) -> int:
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = NavigationNode()
-        rclpy.spin(node)
-        return 0
-    except ConfigError as exc:
-        print(f"{NAVIGATION}: error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        return 0
-    finally:
-        if node is not None:
-            node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
+    return run_node(NavigationNode, args)
 
 
 if __name__ == "__main__":

@@ -76,7 +76,8 @@ TOPICS: tuple[Topic, ...] = (
           _v3("heat_flux_wpm2", "heat_load_jpm2", "lift_mps2")),
     Topic("/sim/corridor", "diagnostic_msgs/msg/DiagnosticArray", PLANT, (), "",
           "corridor monitoring: one status per limit (heat flux, dynamic pressure, load factor, ceiling), "
-          "OK / WARN / ERROR, with value, limit and margin"),
+          "OK / WARN / ERROR, with value, limit and margin; and a 'flight' status whose message is 'running' "
+          "or, on the last step, the stop reason"),
     # --- navigation ----------------------------------------------------------------------------
     Topic("/nav/odometry", "nav_msgs/msg/Odometry", NAVIGATION, (GUIDANCE,), "earth -> base_link",
           "navigated state (pass-through of the truth, optional noise and bias)",
@@ -87,17 +88,23 @@ TOPICS: tuple[Topic, ...] = (
           (Field("specific_force_body_mps2", "linear_acceleration"),)),
     # --- guidance ------------------------------------------------------------------------------
     Topic("/guidance/drag", "geometry_msgs/msg/Vector3Stamped", GUIDANCE, (CONTROL,), "",
-          "the drag reference, the navigated drag and the dynamic pressure estimate (for gain scheduling)",
-          _v3("drag_reference_mps2", "drag_measured_mps2", "dynamic_pressure_pa")),
-    Topic("/guidance/lateral", "geometry_msgs/msg/Vector3Stamped", GUIDANCE, (CONTROL,), "",
-          "lateral guidance: bank sign (+1 right, -1 left), heading error to the target and its deadband",
-          _v3("bank_sign", "heading_error_rad", "heading_deadband_rad")),
+          "the drag reference, the navigated (sensed) drag and the dynamic pressure estimate for gain scheduling",
+          _v3("drag_reference_mps2", "drag_measured_mps2", "dynamic_pressure_estimate_pa")),
+    Topic("/guidance/bank", "geometry_msgs/msg/Vector3Stamped", GUIDANCE, (CONTROL,), "",
+          "lateral bank sign (+1 right, -1 left), the pre-entry bank magnitude, and the phase index "
+          "(0 pre-entry: hold the pre-entry bank; 1 heat rate, 2 constant drag, 3 transition: track the drag)",
+          _v3("bank_sign", "pre_entry_bank_rad", "phase")),
     Topic("/guidance/range", "geometry_msgs/msg/Vector3Stamped", GUIDANCE, (), "",
-          "range-to-go on the great circle, predicted range of the reference, and the phase index",
-          _v3("range_to_go_m", "predicted_range_m", "phase")),
+          "range-to-go on the great circle, range predicted along the reference, and their difference",
+          _v3("range_to_go_m", "predicted_range_m", "range_error_m")),
+    Topic("/guidance/lateral", "geometry_msgs/msg/Vector3Stamped", GUIDANCE, (), "",
+          "heading error to the target, the reversal deadband, and the number of bank reversals so far",
+          _v3("heading_error_rad", "heading_deadband_rad", "reversals")),
+    Topic("/guidance/status", "diagnostic_msgs/msg/DiagnosticArray", GUIDANCE, (), "",
+          "guidance phase name and the reference profile's coefficients (full precision), one status per step"),
     # --- control -------------------------------------------------------------------------------
     Topic("/control/bank_command", "geometry_msgs/msg/Vector3Stamped", CONTROL, (PLANT,), "",
-          "bank command to the plant after the rate limiter, the command before it, and the PID output cos(bank)",
+          "bank command to the plant after the rate limiter, the command before it, and the cos(bank) output",
           _v3("bank_command_rad", "bank_unlimited_rad", "cos_bank")),
 )
 

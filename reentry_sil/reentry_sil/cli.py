@@ -19,8 +19,6 @@ import time
 from pathlib import Path
 
 from reentry_common.config import ConfigError
-from reentry_common.scenario import load_scenario
-from reentry_common.vehicle import load_vehicle
 
 EXIT_USAGE = 2
 PROG = "reentry-sil"
@@ -45,11 +43,10 @@ def _common(p):
     p.add_argument("--scenario", required=True, type=Path, help="scenario YAML (entry interface and target)")
     p.add_argument("--vehicle", type=Path, help="vehicle YAML (default: the scenario's, else the IXV-like vehicle)")
     p.add_argument("--out", required=True, type=Path, help="output folder (created if missing)")
-    p.add_argument("--guidance-params", type=Path, metavar="YAML",
-                   help="guidance parameter file, ROS layout (default: guidance_node/config/guidance_node.yaml)")
-    p.add_argument("--control-params", type=Path, metavar="YAML",
-                   help="control parameter file, ROS layout (default: control_node/config/control_node.yaml)")
-    p.add_argument("--rk4-substeps", type=int, default=1, metavar="N", help="RK4 steps per 1 s GNC step (default 1)")
+    p.add_argument("--params-file", type=Path, metavar="YAML", action="append",
+                   help="node parameters in the ROS layout (node: {ros__parameters: ...}); repeatable")
+    p.add_argument("--set", action="append", metavar="NODE.PARAM=VALUE",
+                   help="override one node parameter, e.g. control_node.bank_rate_limit_deg_s=10.0; repeatable")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -57,6 +54,9 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     run = sub.add_parser("run", help="fly a scenario (closed loop, or open loop with a constant bank) and write report.json")
     _common(run)
+    run.add_argument("--mode", choices=["in-process", "processes", "direct"], default="in-process",
+                     help="in-process: the four nodes in this process (default); processes: one process per node "
+                          "over a loopback zenoh router; direct: the laws in a plain loop, no middleware, no bag")
     run.add_argument(
         "--open-loop-bank-deg", type=_finite, metavar="B",
         help="fly the plant alone with this constant bank angle [deg], no guidance",
@@ -66,17 +66,22 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _load(args):
-    from control_node.parameters import load_control_parameters
-    from guidance_node.parameters import load_guidance_parameters
-    from reentry_sim_node.entry_plant import PlantSettings
+def _overrides(args) -> dict:
+    from .run_parameters import parse_set_options, read_parameters_file
 
-    scenario = load_scenario(args.scenario)
-    vehicle = load_vehicle(args.vehicle or scenario.vehicle_path)
-    if args.rk4_substeps < 1:
-        raise ConfigError(f"--rk4-substeps must be >= 1, got {args.rk4_substeps}")
-    return (scenario, vehicle, load_guidance_parameters(args.guidance_params),
-            load_control_parameters(args.control_params), PlantSettings(rk4_substeps=args.rk4_substeps))
+    merged: dict = {}
+    for path in args.params_file or []:
+        for node, values in read_parameters_file(path).items():
+            merged.setdefault(node, {}).update(values)
+    for node, values in parse_set_options(args.set).items():
+        merged.setdefault(node, {}).update(values)
+    return merged
+
+
+def _load(args, **kwargs):
+    from .mission import prepare_mission
+
+    return prepare_mission(args.scenario, args.vehicle, _overrides(args), **kwargs)
 
 
 def _footprint_dict(fp) -> dict:
@@ -91,12 +96,17 @@ def _footprint_dict(fp) -> dict:
 
 
 def _cmd_footprint(args) -> int:
+    from reentry_common.topics import CONTROL, GUIDANCE
+
     from .footprint import compute_footprint
     from .report import write_report
+    from .run_parameters import dataclass_for
 
-    scenario, vehicle, gp, cp, settings = _load(args)
+    setup = _load(args, check_footprint=False, plan_pre_entry=False)
+    scenario, vehicle = setup.scenario, setup.vehicle
+    gp, cp = dataclass_for(GUIDANCE, setup.params[GUIDANCE]), dataclass_for(CONTROL, setup.params[CONTROL])
     t0 = time.perf_counter()
-    fp = compute_footprint(scenario, vehicle, gp, cp, settings)
+    fp = compute_footprint(scenario, vehicle, gp, cp, setup.settings)
     data = {"scenario": {"name": scenario.name, "file": scenario.source,
                          "range_to_target_km": scenario.range_to_target_m / 1000.0},
             "vehicle": {"name": vehicle.name, "file": vehicle.source}, **_footprint_dict(fp),
@@ -110,79 +120,41 @@ def _cmd_footprint(args) -> int:
     return 0
 
 
+def _progress_printer():
+    last = {"t": -1.0}
+
+    def show(sim_time_s: float):
+        if sim_time_s - last["t"] >= 100.0 or last["t"] < 0:
+            last["t"] = sim_time_s
+            print(f"  flying: t = {sim_time_s:6.0f} s", file=sys.stderr, flush=True)
+
+    return show
+
+
 def _cmd_run(args) -> int:
-    from .report import build_report, format_terminal_table, write_report
+    from .mission import FlightFailed, fly_mission, open_loop_report
+    from .report import format_terminal_table, write_report
 
-    scenario, vehicle, gp, cp, settings = _load(args)
     if args.open_loop_bank_deg is not None:
-        from reentry_sim_node.dynamics import EntryDynamics
-        from reentry_sim_node.entry_plant import EntryPlant
-        from reentry_sim_node.open_loop import fly_constant_bank
-
-        if not -180.0 <= args.open_loop_bank_deg <= 180.0:
-            raise ConfigError(f"--open-loop-bank-deg must be within [-180, 180], got {args.open_loop_bank_deg:g}")
-        t0 = time.perf_counter()
-        plant = EntryPlant(EntryDynamics(vehicle), scenario, settings)
-        points = fly_constant_bank(plant, math.radians(args.open_loop_bank_deg))
-        wall = time.perf_counter() - t0
-        report = build_report(scenario, vehicle, settings, points, plant.stop_reason,
-                              mode={"guidance": "open_loop", "open_loop_bank_deg": args.open_loop_bank_deg},
-                              wall_time_s=wall, bank_rate_limit_deg_s=cp.bank_rate_limit_deg_s)
+        if args.mode != "in-process":
+            raise ConfigError("--open-loop-bank-deg flies the plant alone, without nodes: leave out --mode")
+        report = open_loop_report(_load(args, check_footprint=False, plan_pre_entry=False), args.open_loop_bank_deg)
     else:
-        from .closed_loop import fly_closed_loop, guidance_model_for
-        from .footprint import compute_footprint
-        from .planning import plan_pre_entry_bank
-
-        t0 = time.perf_counter()
-        model = guidance_model_for(scenario, vehicle)
-        fp = compute_footprint(scenario, vehicle, gp, cp, settings, model=model)
-        desired_km = scenario.range_to_target_m / 1000.0
-        if not fp.min_range_km <= desired_km <= fp.max_range_km:
-            raise ConfigError(
-                f"{scenario.source}: target out of reach: the desired range is {desired_km:.1f} km but the footprint "
-                f"of this entry point is {fp.min_range_km:.1f} to {fp.max_range_km:.1f} km (steep and shallow flights)")
-        t1 = time.perf_counter()
-        plan = plan_pre_entry_bank(scenario, vehicle, gp, cp, settings, model=model)
-        t2 = time.perf_counter()
-        result = fly_closed_loop(scenario, vehicle, gp, cp, settings, pre_entry_bank_rad=plan.bank_rad, model=model)
-        wall = result.wall_time_s
-        g0 = result.guidance_object
-        extra = {
-            "guidance": {
-                "pre_entry_bank_deg": math.degrees(plan.bank_rad),
-                "pre_entry_sweep": [{"bank_deg": math.degrees(c.bank_rad), "range_error_km": c.range_error_m / 1000.0
-                                     if math.isfinite(c.range_error_m) else None, "climbed": c.climbed}
-                                    for c in plan.candidates],
-                "reversals": g0.lateral.reversals,
-                "initial_profile": _profile_dict(g0.initial_profile),
-                "final_profile": _profile_dict(g0.profile),
-                "phase_start_times_s": _phase_starts(result),
-            },
-            "footprint": {"min_range_km": fp.min_range_km, "max_range_km": fp.max_range_km},
-            "planning_wall_time_s": {"footprint": t1 - t0, "pre_entry_sweep": t2 - t1},
-        }
-        report = build_report(scenario, vehicle, settings, result.points, result.stop_reason,
-                              mode={"guidance": "closed_loop", "gain_schedule": cp.gain_schedule},
-                              wall_time_s=wall, bank_rate_limit_deg_s=cp.bank_rate_limit_deg_s, extra=extra)
+        setup = _load(args)
+        if setup.plan is not None:
+            print(f"pre-entry bank {setup.params['guidance_node']['pre_entry_bank_deg']:.1f} deg "
+                  f"(sweep of {len(setup.plan.candidates)} banks); flying {args.mode} ...", file=sys.stderr)
+        progress = _progress_printer() if args.mode == "in-process" else None
+        try:
+            report = fly_mission(setup, args.out, args.mode, progress=progress,
+                                 command=" ".join([PROG, *sys.argv[1:]]))
+        except FlightFailed as exc:
+            print(f"{PROG}: error: {exc}", file=sys.stderr)
+            return 1
     path = write_report(report, args.out)
     print(format_terminal_table(report))
     print(f"report: {path}")
     return 0
-
-
-def _profile_dict(p) -> dict:
-    return {"c1_mps2": p.c1, "c2": p.c2, "c3": p.c3, "constant_drag_mps2": p.constant_drag_mps2,
-            "heat_rate_end_speed_mps": p.heat_rate_end_speed_mps,
-            "constant_drag_end_speed_mps": p.constant_drag_end_speed_mps, "transition_slope": p.transition_slope,
-            "terminal_drag_mps2": p.terminal.drag_mps2, "terminal_speed_mps": p.terminal.speed_mps,
-            "terminal_altitude_m": p.terminal.altitude_m}
-
-
-def _phase_starts(result) -> dict:
-    starts = {}
-    for out, point in zip(result.guidance, result.points):
-        starts.setdefault(out.phase, point.time_s)
-    return starts
 
 
 def main(argv: list[str] | None = None) -> int:

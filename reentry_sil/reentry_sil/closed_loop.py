@@ -21,8 +21,7 @@ from dataclasses import dataclass, field
 
 from control_node.drag_controller import BankCommand, DragController
 from control_node.parameters import ControlParameters
-from guidance_node.entry_guidance import EntryGuidance, GuidanceModel, GuidanceOutput, GuidanceTarget, Phase, \
-    build_guidance_model
+from guidance_node.entry_guidance import EntryGuidance, GuidanceModel, GuidanceOutput, GuidanceTarget, build_guidance_model
 from guidance_node.navigation_state import NavigationState, navigation_state_from_solution
 from guidance_node.parameters import GuidanceParameters
 from reentry_common.navigation_solution import navigation_solution_from_body

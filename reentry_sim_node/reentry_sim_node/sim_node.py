@@ -13,11 +13,11 @@ import sys
 import time
 from dataclasses import dataclass
 
-from reentry_common.config import ConfigError
+from reentry_common.node_main import run_node
 from reentry_common.lockstep import contract_outputs, missing_subscribers
 from reentry_common.messages import fill_imu, fill_odometry, fill_vector3_stamped, read_vector3_stamped, set_stamp, set_time
 from reentry_common.node_parameters import declare_dataclass_parameters, describe
-from reentry_common.ros import Node, ParameterDescriptor, message_type, rclpy
+from reentry_common.ros import Node, ParameterDescriptor, message_type
 from reentry_common.ros import clock as ros_clock
 from reentry_common.scenario import load_scenario
 from reentry_common.topics import PLANT, TOPICS, topic
@@ -67,6 +67,8 @@ _WAITING, _RUNNING, _DONE = "waiting", "running", "done"
 
 
 class ReentrySimNode(Node):
+    NODE_NAME = PLANT
+
     def __init__(self, **kwargs):
         super().__init__(PLANT, **kwargs)
         self.params = declare_dataclass_parameters(self, SimNodeParameters, ParameterDescriptor, read_only=True)
@@ -216,28 +218,20 @@ class ReentrySimNode(Node):
             st.values = [kv_type(key=k, value=v) for k, v in (
                 ("value", f"{s.value:.6g}"), ("limit", f"{s.limit:.6g}"), ("margin", f"{s.margin:.4f}"), ("unit", s.unit))]
             statuses.append(st)
+        flight = status_type()
+        reason = self.plant.stop_reason
+        flight.level = status_type.OK if reason in (StopReason.RUNNING, StopReason.MACH_TRIGGER) else status_type.WARN
+        flight.name = "flight"
+        flight.message = reason  # running, or the stop reason of the last step
+        flight.hardware_id = PLANT
+        flight.values = [kv_type(key="time_s", value=repr(float(self.plant.time_s)))]
+        statuses.append(flight)
         msg.status = statuses
         return msg
 
 
 def main(args=None) -> int:
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = ReentrySimNode()
-        while rclpy.ok() and not node.done:
-            rclpy.spin_once(node, timeout_sec=0.1)
-        return node.exit_code
-    except ConfigError as exc:
-        print(f"{PLANT}: error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        return 130
-    finally:
-        if node is not None:
-            node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
+    return run_node(ReentrySimNode, args)
 
 
 if __name__ == "__main__":

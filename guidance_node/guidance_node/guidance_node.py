@@ -1,0 +1,106 @@
+"""guidance_node: Shuttle-style entry guidance as a ROS 2 node.
+
+Fires on each navigation step (``/nav/odometry`` + ``/nav/imu`` of one stamp),
+runs :class:`~guidance_node.entry_guidance.EntryGuidance` once, and publishes
+the drag reference and bank sign for control, plus range and lateral
+telemetry, all stamped with the input's stamp.
+"""
+from __future__ import annotations
+
+import sys
+
+from reentry_common.atmosphere import us76
+from reentry_common.config import ConfigError
+from reentry_common.node_main import run_node
+from reentry_common.lockstep import contract_outputs, when_outputs_heard
+from reentry_common.messages import fill_vector3_stamped, read_imu, read_odometry, set_stamp
+from reentry_common.navigation_solution import navigation_solution_from_body
+from reentry_common.node_parameters import declare_dataclass_parameters
+from reentry_common.ros import Node, ParameterDescriptor, message_type
+from reentry_common.scenario import load_scenario
+from reentry_common.stamp_sync import StampSynchronizer
+from reentry_common.topics import GUIDANCE, TOPICS, topic
+from reentry_common.vehicle import load_vehicle
+
+from .entry_guidance import EntryGuidance, GuidanceTarget, Phase, build_guidance_model
+from .navigation_state import navigation_state_from_solution
+from .parameters import GuidanceParameters
+
+__all__ = ["GuidanceNode", "main"]
+
+
+class GuidanceNode(Node):
+    NODE_NAME = GUIDANCE
+
+    def __init__(self, **kwargs):
+        super().__init__(GUIDANCE, **kwargs)
+        read_only = ParameterDescriptor(read_only=True, description="scenario YAML: entry point and target")
+        self.declare_parameter("scenario_file", "", read_only)
+        self.declare_parameter("vehicle_file", "", ParameterDescriptor(
+            read_only=True, description="vehicle YAML of the onboard models; empty: the scenario's, else the IXV-like"))
+        self.params = declare_dataclass_parameters(self, GuidanceParameters, ParameterDescriptor, read_only=True)
+        scenario_file = self.get_parameter("scenario_file").value
+        if not scenario_file:
+            raise ConfigError(f"{GUIDANCE}: invalid parameter: scenario_file is required (a scenario YAML path)")
+        scenario = load_scenario(scenario_file)
+        vehicle = load_vehicle(self.get_parameter("vehicle_file").value or scenario.vehicle_path)
+        t = scenario.target
+        target = GuidanceTarget(t.latitude_rad, t.longitude_rad, t.altitude_m, t.mach)
+        model = build_guidance_model(vehicle, scenario.eip.latitude_rad, scenario.eip.longitude_rad, target)
+        self.guidance = EntryGuidance(self.params, model, target)
+        self._atmosphere = us76()
+        self._types = {x.name: message_type(x.type) for x in TOPICS if x.publisher == GUIDANCE}
+        self._pub = {name: self.create_publisher(cls, name, topic(name).depth) for name, cls in self._types.items()}
+        self._sync = StampSynchronizer(["odom", "imu"], self._on_step)
+        when_outputs_heard(self, contract_outputs(GUIDANCE), self._open_inputs)
+
+    def _open_inputs(self):
+        for name, key, reader in (("/nav/odometry", "odom", read_odometry), ("/nav/imu", "imu", read_imu)):
+            t = topic(name)
+            self.create_subscription(message_type(t.type), name,
+                                     lambda msg, k=key, r=reader: self._sync.add(k, r(msg)[0], msg), t.depth)
+
+    def _on_step(self, t_ns, odom, imu):
+        _, position, orientation, velocity = read_odometry(odom)
+        _, _, force = read_imu(imu)
+        solution = navigation_solution_from_body(t_ns / 1e9, position, orientation, velocity, force)
+        nav = navigation_state_from_solution(solution, self._atmosphere)
+        out = self.guidance.update(nav)
+        v3, pub = self._types["/guidance/drag"], self._pub
+        pub["/guidance/drag"].publish(fill_vector3_stamped(
+            v3(), t_ns, out.drag_reference_mps2, nav.drag_mps2, nav.dynamic_pressure_pa))
+        pub["/guidance/bank"].publish(fill_vector3_stamped(
+            v3(), t_ns, out.bank_sign, self.guidance.pre_entry_bank_rad, Phase.ORDER.index(out.phase)))
+        pub["/guidance/range"].publish(fill_vector3_stamped(
+            v3(), t_ns, out.range_to_go_m, out.predicted_range_m, out.range_error_m))
+        pub["/guidance/lateral"].publish(fill_vector3_stamped(
+            v3(), t_ns, out.heading_error_rad, out.heading_deadband_rad, self.guidance.lateral.reversals))
+        pub["/guidance/status"].publish(self._status(t_ns, out))
+
+    def _status(self, t_ns, out):
+        msg = self._types["/guidance/status"]()
+        set_stamp(msg, t_ns)
+        status_type = message_type("diagnostic_msgs/msg/DiagnosticStatus")
+        kv = message_type("diagnostic_msgs/msg/KeyValue")
+        p = out.profile
+        st = status_type()
+        st.level = status_type.OK
+        st.name = "guidance"
+        st.message = out.phase
+        st.hardware_id = GUIDANCE
+        st.values = [kv(key=k, value=repr(float(v))) for k, v in (
+            ("c1_mps2", p.c1), ("c2", p.c2), ("c3", p.c3), ("constant_drag_mps2", p.constant_drag_mps2),
+            ("heat_rate_end_speed_mps", p.heat_rate_end_speed_mps),
+            ("constant_drag_end_speed_mps", p.constant_drag_end_speed_mps),
+            ("transition_slope", p.transition_slope), ("terminal_drag_mps2", p.terminal.drag_mps2),
+            ("terminal_speed_mps", p.terminal.speed_mps), ("terminal_altitude_m", p.terminal.altitude_m))]
+        msg.status = [st]
+        return msg
+
+
+def main(args=None) -> int:
+    return run_node(GuidanceNode, args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

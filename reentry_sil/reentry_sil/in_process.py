@@ -1,0 +1,60 @@
+"""In-process mode: the four nodes (and the recorder) in one process on a deterministic executor.
+
+The nodes are the same classes that run as separate processes; here they share one
+context and one SingleThreadedExecutor, added in a fixed order, so a run is
+repeatable bit for bit. Every node reads the run's parameter file, as a process would.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+from control_node.control_node import ControlNode
+from guidance_node.guidance_node import GuidanceNode
+from navigation_node.navigation_node import NavigationNode
+from reentry_common.ros import executors, rclpy
+from reentry_sim_node.sim_node import ReentrySimNode
+
+from .recorder_node import RecorderNode
+
+__all__ = ["NodeRunResult", "run_in_process"]
+
+
+@dataclass
+class NodeRunResult:
+    exit_code: int  # 0: the plant flew to a stop condition
+    failure: str | None  # the one line saying what went wrong
+    wall_time_s: float
+
+
+def run_in_process(parameters_file: Path, bag_dir: Path | None = None, *, run_info: dict | None = None,
+                   attachments: dict | None = None,
+                   progress: Callable[[float], None] | None = None) -> NodeRunResult:
+    """Fly a run with every node in this process; record it into ``bag_dir`` when given."""
+    args = ["reentry-sil", "--ros-args", "--params-file", str(parameters_file)]
+    if bag_dir is not None:
+        args += ["-p", f"reentry_recorder:bag_dir:={bag_dir}"]
+    t0 = time.perf_counter()
+    rclpy.init(args=args)
+    nodes = []
+    try:
+        if bag_dir is not None:  # first, so its subscriptions exist before anything is published
+            nodes.append(RecorderNode(run_info=run_info, attachments=attachments))
+        plant = ReentrySimNode()
+        nodes += [plant, NavigationNode(), GuidanceNode(), ControlNode()]
+        executor = executors.SingleThreadedExecutor()
+        for node in nodes:
+            executor.add_node(node)
+        reported = -1
+        while not plant.done:
+            executor.spin_once(timeout_sec=0.1)
+            if progress is not None and plant.steps_published // 50 != reported:
+                reported = plant.steps_published // 50
+                progress(plant.plant.time_s)
+        return NodeRunResult(plant.exit_code, plant.failure, time.perf_counter() - t0)
+    finally:
+        for node in reversed(nodes):
+            node.destroy_node()
+        rclpy.try_shutdown()

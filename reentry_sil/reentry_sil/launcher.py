@@ -1,0 +1,167 @@
+"""Separate-process mode: one process per node, over a zenoh router on loopback.
+
+The launcher starts, in order: the router (its own port), the recorder (and waits until it
+records), then the four nodes, each ``python -m <module> --ros-args --params-file FILE``
+with rmw_zenoh's environment (``RMW_IMPLEMENTATION``, ``ROS_DOMAIN_ID``,
+``ZENOH_CONFIG_OVERRIDE``). A fresh router port and domain id per run keep two runs on one
+machine apart. The run ends when the plant exits; the recorder then drains and closes the
+bag. A node that exits early, Ctrl-C, or a timeout stops every child (SIGTERM, then SIGKILL)
+and the result names the node that failed; each child also dies with the launcher
+(``PR_SET_PDEATHSIG``), so no process is left behind.
+"""
+from __future__ import annotations
+
+import ctypes
+import os
+import signal
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+import yaml
+
+from reentry_common.topics import CONTROL, GUIDANCE, NAVIGATION, PLANT
+
+from .in_process import NodeRunResult
+from .recorder_node import RECORDER
+
+__all__ = ["NODE_MODULES", "run_processes", "unique_domain_id"]
+
+NODE_MODULES = {
+    NAVIGATION: "navigation_node.navigation_node",
+    GUIDANCE: "guidance_node.guidance_node",
+    CONTROL: "control_node.control_node",
+    PLANT: "reentry_sim_node.sim_node",
+}
+_PR_SET_PDEATHSIG = 1
+
+
+def _die_with_parent():
+    """In the child: get SIGKILL when the launcher dies (Linux), so no orphan survives it."""
+    try:
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
+    except OSError:
+        pass
+    os.setpgrp()  # Ctrl-C in the terminal reaches the launcher only; it stops the children in order
+
+
+def unique_domain_id() -> int:
+    """A domain id for this run (0-232, as ROS allows), from the process id."""
+    return 1 + os.getpid() % 232
+
+
+@dataclass
+class _Child:
+    name: str
+    popen: subprocess.Popen
+    log_path: Path
+
+    def last_error_line(self) -> str:
+        try:
+            lines = [ln for ln in self.log_path.read_text(errors="replace").splitlines() if ln.strip()]
+        except OSError:
+            return ""
+        errors = [ln for ln in lines if "error" in ln.lower()]
+        return (errors or lines or [""])[-1].strip()
+
+
+def _stop(children: list[_Child], timeout_s: float = 5.0):
+    for c in children:
+        if c.popen.poll() is None:
+            c.popen.send_signal(signal.SIGTERM)
+    deadline = time.monotonic() + timeout_s
+    for c in children:
+        try:
+            c.popen.wait(timeout=max(0.0, deadline - time.monotonic()))
+        except subprocess.TimeoutExpired:
+            c.popen.kill()
+            c.popen.wait()
+
+
+def _spawn(name: str, argv: list[str], env: dict, logs_dir: Path) -> _Child:
+    log_path = logs_dir / f"{name}.log"
+    log = open(log_path, "w")
+    popen = subprocess.Popen(argv, env=env, stdin=subprocess.DEVNULL, stdout=log, stderr=subprocess.STDOUT,
+                             preexec_fn=_die_with_parent)
+    log.close()
+    return _Child(name, popen, log_path)
+
+
+def run_processes(parameters_file: Path, bag_dir: Path | None, *, run_info: dict | None = None,
+                  attachments: dict | None = None, logs_dir: Path, domain_id: int | None = None,
+                  router_port: int | None = None, timeout_s: float = 600.0,
+                  progress: Callable[[float], None] | None = None) -> NodeRunResult:
+    """Fly a run with one process per node; record into ``bag_dir`` when given."""
+    from rclpy_compat.router import node_environment, start_router
+
+    logs_dir.mkdir(parents=True, exist_ok=True)
+    domain_id = unique_domain_id() if domain_id is None else domain_id
+    t0 = time.perf_counter()
+    children: list[_Child] = []
+    with start_router(router_port) as router:
+        env = node_environment(router.port, domain_id)
+        env["PYTHONUNBUFFERED"] = "1"
+        ros_args = ["--ros-args", "--params-file", str(parameters_file)]
+        try:
+            if bag_dir is not None:
+                info_file = logs_dir / "run_info.yaml"
+                info_file.write_text(yaml.safe_dump(run_info or {}, sort_keys=True))
+                files = [str(Path(p)) for p in (attachments or {}).values()]
+                rec_args = ros_args + ["-p", f"bag_dir:={bag_dir}", "-p", f"run_info_file:={info_file}"]
+                if files:
+                    rec_args += ["-p", "attachment_files:=[" + ",".join(f"'{f}'" for f in files) + "]"]
+                recorder = _spawn(RECORDER, [sys.executable, "-m", "reentry_sil.recorder_node", *rec_args],
+                                  env, logs_dir)
+                children.append(recorder)
+                if not _wait_for_line(recorder, "recording to", 30.0):
+                    return _failed(children, t0, f"{RECORDER} did not start: {recorder.last_error_line()}")
+            for name, module in NODE_MODULES.items():
+                children.append(_spawn(name, [sys.executable, "-m", module, *ros_args], env, logs_dir))
+            plant = children[-1]
+            deadline = time.monotonic() + timeout_s
+            while True:
+                rc = plant.popen.poll()
+                if rc is not None:
+                    break
+                for c in children[:-1]:
+                    if c.popen.poll() is not None:
+                        return _failed(children, t0, f"{c.name} exited with status {c.popen.returncode}: "
+                                                     f"{c.last_error_line()} (log: {c.log_path})")
+                if time.monotonic() > deadline:
+                    return _failed(children, t0, f"the run did not finish within {timeout_s:g} s (logs: {logs_dir})")
+                if progress is not None:
+                    progress(time.perf_counter() - t0)
+                time.sleep(0.02)
+            nodes = [c for c in children if c.name != RECORDER]
+            _stop(nodes)
+            if bag_dir is not None:
+                _stop([c for c in children if c.name == RECORDER], timeout_s=10.0)
+            failure = None if rc == 0 else f"{PLANT} exited with status {rc}: {plant.last_error_line()}"
+            return NodeRunResult(rc, failure, time.perf_counter() - t0)
+        except KeyboardInterrupt:
+            _stop(children)
+            raise
+        finally:
+            _stop(children)
+
+
+def _failed(children, t0, message) -> NodeRunResult:
+    _stop(children)
+    return NodeRunResult(1, message, time.perf_counter() - t0)
+
+
+def _wait_for_line(child: _Child, text: str, timeout_s: float) -> bool:
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if child.popen.poll() is not None:
+            return False
+        try:
+            if text in child.log_path.read_text(errors="replace"):
+                return True
+        except OSError:
+            pass
+        time.sleep(0.02)
+    return False

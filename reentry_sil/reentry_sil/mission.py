@@ -1,0 +1,191 @@
+"""A mission run end to end: pre-flight planning, the flight in one of three modes, the report.
+
+Modes:
+
+* ``in-process`` (default): the four ROS nodes and the recorder in this process, on one
+  deterministic executor; the bag is the record and the report is made from it.
+* ``processes``: one process per node over a loopback zenoh router (``launcher``).
+* ``direct``: the same laws in a plain Python loop, no middleware and no bag: the fast
+  path for tuning; it flies the very same numbers (same navigation path, same calls).
+
+Pre-flight (all modes): the footprint check (a target outside the steep/shallow band is
+refused before flight) and the pre-entry bank sweep, whose choice is handed to guidance as
+its ``pre_entry_bank_deg`` parameter (unless the user set that parameter).
+"""
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+from reentry_common.config import ConfigError
+from reentry_common.scenario import Scenario, load_scenario
+from reentry_common.topics import CONTROL, GUIDANCE, PLANT
+from reentry_common.vehicle import Vehicle, load_vehicle
+from reentry_sim_node.entry_plant import PlantSettings
+
+from .report import build_report
+from .run_parameters import dataclass_for, run_parameters, write_parameters_file
+
+__all__ = ["MissionSetup", "prepare_mission", "fly_mission", "MODES", "FlightFailed"]
+
+MODES = ("in-process", "processes", "direct")
+
+
+class FlightFailed(RuntimeError):
+    """The flight did not complete (a node failed or did not answer); the message says which."""
+
+
+@dataclass
+class MissionSetup:
+    scenario: Scenario
+    scenario_path: Path
+    vehicle: Vehicle
+    vehicle_path: Path | None
+    params: dict[str, dict[str, Any]]
+    settings: PlantSettings
+    footprint: Any = None
+    plan: Any = None
+
+
+def prepare_mission(scenario_path: Path, vehicle_path: Path | None, overrides: dict, *,
+                    check_footprint: bool = True, plan_pre_entry: bool = True) -> MissionSetup:
+    """Load and validate everything, check the target is reachable, plan the pre-entry bank."""
+    from .closed_loop import guidance_model_for
+    from .footprint import compute_footprint
+    from .planning import plan_pre_entry_bank
+
+    scenario = load_scenario(scenario_path)
+    vehicle_path = vehicle_path or scenario.vehicle_path
+    vehicle = load_vehicle(vehicle_path)
+    params = run_parameters(scenario_path, vehicle_path, overrides)
+    sim = dataclass_for(PLANT, params[PLANT])
+    settings = PlantSettings(gnc_step_s=sim.gnc_step_s, rk4_substeps=sim.rk4_substeps,
+                             altitude_floor_m=sim.altitude_floor_m, max_time_s=sim.max_time_s)
+    setup = MissionSetup(scenario, Path(scenario_path), vehicle, vehicle_path, params, settings)
+    if not (check_footprint or plan_pre_entry):
+        return setup
+    gp, cp = dataclass_for(GUIDANCE, params[GUIDANCE]), dataclass_for(CONTROL, params[CONTROL])
+    model = guidance_model_for(scenario, vehicle)
+    if check_footprint:
+        fp = compute_footprint(scenario, vehicle, gp, cp, settings, model=model)
+        desired_km = scenario.range_to_target_m / 1000.0
+        if not fp.min_range_km <= desired_km <= fp.max_range_km:
+            raise ConfigError(
+                f"{scenario.source}: target out of reach: the desired range is {desired_km:.1f} km but the footprint "
+                f"of this entry point is {fp.min_range_km:.1f} to {fp.max_range_km:.1f} km (steep and shallow flights)")
+        setup.footprint = fp
+    if plan_pre_entry and "pre_entry_bank_deg" not in overrides.get(GUIDANCE, {}):
+        plan = plan_pre_entry_bank(scenario, vehicle, gp, cp, settings, model=model)
+        setup.plan = plan
+        fixed = {GUIDANCE: {"pre_entry_bank_deg": math.degrees(plan.bank_rad)}}
+        setup.params = run_parameters(scenario_path, vehicle_path, overrides, fixed=fixed)
+    return setup
+
+
+def _git_revision() -> str:
+    try:
+        out = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, timeout=5,
+                             cwd=Path(__file__).resolve().parent)
+        return out.stdout.strip() or "unknown"
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+
+def _guidance_extra(setup: MissionSetup, trajectory) -> dict:
+    """Guidance facts of the flight, from the recorded signals."""
+    phases = trajectory.signals.get("phase", {})
+    names = ("pre_entry", "heat_rate", "constant_drag", "transition")
+    starts: dict[str, float] = {}
+    for stamp in sorted(phases):
+        starts.setdefault(names[int(round(phases[stamp]))], stamp / 1e9)
+    status = [s for s in trajectory.guidance_status if s[1] != "pre_entry"]
+    reversals = trajectory.signals.get("reversals", {})
+    extra = {
+        "pre_entry_bank_deg": setup.params[GUIDANCE]["pre_entry_bank_deg"],
+        "reversals": int(reversals[max(reversals)]) if reversals else 0,
+        "phase_start_times_s": starts,
+        "initial_profile": status[0][2] if status else None,
+        "final_profile": status[-1][2] if status else None,
+    }
+    if setup.plan is not None:
+        extra["pre_entry_sweep"] = [
+            {"bank_deg": math.degrees(c.bank_rad),
+             "range_error_km": c.range_error_m / 1000.0 if math.isfinite(c.range_error_m) else None,
+             "climbed": c.climbed} for c in setup.plan.candidates]
+    return extra
+
+
+def fly_mission(setup: MissionSetup, out_dir: Path, mode: str = "in-process",
+                progress: Callable[[float], None] | None = None, command: str = "") -> dict:
+    """Fly a prepared mission; write the parameter file and the bag into ``out_dir``; return the report."""
+    if mode not in MODES:
+        raise ConfigError(f"--mode must be one of {', '.join(MODES)}, got '{mode}'")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    params_file = write_parameters_file(setup.params, out_dir / "parameters.yaml")
+    cp = dataclass_for(CONTROL, setup.params[CONTROL])
+    extra: dict[str, Any] = {}
+    if setup.footprint is not None:
+        extra["footprint"] = {"min_range_km": setup.footprint.min_range_km, "max_range_km": setup.footprint.max_range_km}
+    if mode == "direct":
+        from .closed_loop import fly_closed_loop
+
+        gp = dataclass_for(GUIDANCE, setup.params[GUIDANCE])
+        result = fly_closed_loop(setup.scenario, setup.vehicle, gp, cp, setup.settings,
+                                 pre_entry_bank_rad=math.radians(gp.pre_entry_bank_deg))
+        points, stop_reason, wall = result.points, result.stop_reason, result.wall_time_s
+        extra["guidance"] = {"pre_entry_bank_deg": gp.pre_entry_bank_deg,
+                             "reversals": result.guidance_object.lateral.reversals}
+    else:
+        from .trajectory import load_trajectory
+
+        bag_dir = out_dir / "bag"
+        if bag_dir.exists():
+            raise ConfigError(f"{bag_dir} exists already: choose a new --out folder (a bag is never overwritten)")
+        run_info = {"command": command or " ".join(sys.argv), "mode": mode, "git_revision": _git_revision(),
+                    "scenario": str(setup.scenario_path.resolve()), "parameters_file": str(params_file)}
+        attachments = {"scenario.yaml": setup.scenario_path, "parameters.yaml": params_file}
+        if setup.vehicle_path:
+            attachments["vehicle.yaml"] = Path(setup.vehicle_path)
+        if mode == "in-process":
+            from .in_process import run_in_process
+
+            result = run_in_process(params_file, bag_dir, run_info=run_info, attachments=attachments,
+                                    progress=progress)
+        else:
+            from .launcher import run_processes
+
+            result = run_processes(params_file, bag_dir, run_info=run_info, attachments=attachments,
+                                   logs_dir=out_dir / "logs", progress=progress)
+        if result.exit_code != 0:
+            raise FlightFailed(f"{result.failure or 'the flight failed'}; what was recorded is in {bag_dir}")
+        trajectory = load_trajectory(bag_dir)
+        points, wall = trajectory.points, result.wall_time_s
+        stop_reason = trajectory.stop_reason
+        extra["guidance"] = _guidance_extra(setup, trajectory)
+        extra["bag"] = {"path": str(bag_dir), "messages": sum(trajectory.counts.values()),
+                        "clock_messages": trajectory.counts.get("/clock", 0)}
+    return build_report(setup.scenario, setup.vehicle, setup.settings, points, stop_reason,
+                        mode={"guidance": "closed_loop", "mode": mode, "gain_schedule": cp.gain_schedule},
+                        wall_time_s=wall, bank_rate_limit_deg_s=cp.bank_rate_limit_deg_s, extra=extra)
+
+
+def open_loop_report(setup: MissionSetup, bank_deg: float) -> dict:
+    """The plant alone with a constant bank (no guidance, no nodes)."""
+    from reentry_sim_node.dynamics import EntryDynamics
+    from reentry_sim_node.entry_plant import EntryPlant
+    from reentry_sim_node.open_loop import fly_constant_bank
+
+    if not -180.0 <= bank_deg <= 180.0:
+        raise ConfigError(f"--open-loop-bank-deg must be within [-180, 180], got {bank_deg:g}")
+    cp = dataclass_for(CONTROL, setup.params[CONTROL])
+    t0 = time.perf_counter()
+    plant = EntryPlant(EntryDynamics(setup.vehicle), setup.scenario, setup.settings)
+    points = fly_constant_bank(plant, math.radians(bank_deg))
+    return build_report(setup.scenario, setup.vehicle, setup.settings, points, plant.stop_reason,
+                        mode={"guidance": "open_loop", "open_loop_bank_deg": bank_deg},
+                        wall_time_s=time.perf_counter() - t0, bank_rate_limit_deg_s=cp.bank_rate_limit_deg_s)

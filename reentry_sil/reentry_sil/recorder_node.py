@@ -1,0 +1,134 @@
+"""reentry_recorder: records every topic of the contract into a rosbag2 MCAP bag.
+
+A node like any other, so the same code records in one process and across
+processes, on rclpy_compat or real rclpy. It subscribes ``raw`` (CDR bytes,
+nothing deserialised) to every contract topic, ``/clock`` included, and writes
+each message with its own stamp as log time: the sim time of its step (every
+contract message starts with a ``builtin_interfaces/Time``: the header stamp,
+or the clock itself), so a bag does not depend on delivery order or wall time.
+"""
+from __future__ import annotations
+
+import struct
+import time
+from pathlib import Path
+
+from reentry_common.config import ConfigError
+from reentry_common.ros import Node, ParameterDescriptor, message_type
+from reentry_common.topics import TOPICS
+
+from .bag import BagWriter, QosProfile
+
+__all__ = ["RECORDER", "RecorderNode", "cdr_stamp_ns", "main"]
+
+RECORDER = "reentry_recorder"
+_TIME = struct.Struct("<iI")
+
+
+def cdr_stamp_ns(cdr: bytes) -> int:
+    """The leading builtin_interfaces/Time of a little-endian CDR message, in ns."""
+    if cdr[1] != 1:
+        raise ValueError("expected little-endian CDR (encapsulation 00 01)")
+    sec, nanosec = _TIME.unpack_from(cdr, 4)
+    return sec * 1_000_000_000 + nanosec
+
+
+class RecorderNode(Node):
+    NODE_NAME = RECORDER
+
+    def __init__(self, *, run_info: dict | None = None, attachments: dict | None = None, **kwargs):
+        super().__init__(RECORDER, **kwargs)
+        self.declare_parameter("bag_dir", "", ParameterDescriptor(
+            read_only=True, description="the bag directory to create (metadata.yaml + .mcap)"))
+        self.declare_parameter("compression", "zstd", ParameterDescriptor(
+            read_only=True, description="chunk compression: zstd, lz4 or none"))
+        self.declare_parameter("attachment_files", [""], ParameterDescriptor(
+            read_only=True, description="files stored in the bag (scenario, parameters)"))
+        self.declare_parameter("run_info_file", "", ParameterDescriptor(
+            read_only=True, description="YAML mapping stored as the bag's run info (command, mode, revision)"))
+        bag_dir = self.get_parameter("bag_dir").value
+        info_file = self.get_parameter("run_info_file").value
+        if info_file:
+            import yaml
+
+            try:
+                run_info = {**(yaml.safe_load(Path(info_file).read_text()) or {}), **(run_info or {})}
+            except (OSError, yaml.YAMLError) as exc:
+                raise ConfigError(f"{RECORDER}: cannot read run_info_file {info_file}: {exc}") from None
+        if not bag_dir:
+            raise ConfigError(f"{RECORDER}: invalid parameter: bag_dir is required")
+        files = {}
+        for name in self.get_parameter("attachment_files").value:
+            if name:
+                path = Path(name)
+                if not path.is_file():
+                    raise ConfigError(f"{RECORDER}: attachment file not found: {path}")
+                files[path.name] = path
+        files.update(attachments or {})
+        self.writer = BagWriter(Path(bag_dir), run_info=run_info or {}, attachments=files,
+                                compression=self.get_parameter("compression").value)
+        self.last_message_at = time.monotonic()
+        for t in TOPICS:
+            self.writer.add_topic(t.name, t.type, QosProfile(depth=t.depth))
+            self.create_subscription(message_type(t.type), t.name,
+                                     lambda data, name=t.name: self._record(name, data), t.depth, raw=True)
+
+        self.stop_requested_at: float | None = None
+
+    @property
+    def done(self) -> bool:
+        """After a stop request: once no message came for 0.3 s (at most 3 s), so the last step is in."""
+        if self.stop_requested_at is None:
+            return False
+        now = time.monotonic()
+        return now - self.last_message_at > 0.3 or now - self.stop_requested_at > 3.0
+
+    def request_stop(self):
+        if self.stop_requested_at is None:
+            self.stop_requested_at = time.monotonic()
+
+    def _record(self, topic_name: str, data: bytes):
+        self.writer.write(topic_name, cdr_stamp_ns(data), bytes(data))
+        self.last_message_at = time.monotonic()
+
+    def close(self):
+        self.writer.close()
+
+    def destroy_node(self):
+        self.close()
+        return super().destroy_node()
+
+
+def main(args=None) -> int:
+    """Record until SIGINT/SIGTERM, then drain what is still arriving and close the bag."""
+    import signal
+
+    from reentry_common.ros import rclpy
+
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = RecorderNode()
+        stop = lambda signum, frame: node.request_stop()  # noqa: E731
+        signal.signal(signal.SIGINT, stop)
+        signal.signal(signal.SIGTERM, stop)
+        print(f"{RECORDER}: recording to {node.get_parameter('bag_dir').value}", flush=True)
+        while rclpy.ok() and not node.done:
+            rclpy.spin_once(node, timeout_sec=0.05)
+        return 0
+    except ConfigError as exc:
+        import sys
+
+        print(f"{RECORDER}: error: {exc}", file=sys.stderr)
+        return 2
+    finally:
+        if node is not None:
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+
+
+if __name__ == "__main__":
+    import sys
+
+    sys.exit(main())
