@@ -31,7 +31,8 @@ def run_node(node_class, args=None) -> int:
         return getattr(node, "exit_code", 0)
     except ConfigError as exc:
         name = getattr(node_class, "NODE_NAME", node_class.__name__)
-        print(f"{name}: error: {exc}", file=sys.stderr)
+        message = str(exc).removeprefix(f"{name}: ")
+        print(f"{name}: error: {message}", file=sys.stderr)
         return 2
     except (KeyboardInterrupt, executors.ExternalShutdownException):
         return getattr(node, "exit_code", 0) if node is not None else 130

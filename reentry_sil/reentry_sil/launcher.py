@@ -84,8 +84,10 @@ def _stop(children: list[_Child], timeout_s: float = 5.0):
 def _spawn(name: str, argv: list[str], env: dict, logs_dir: Path) -> _Child:
     log_path = logs_dir / f"{name}.log"
     log = open(log_path, "w")
+    # cwd: the logs folder, never the repository root, whose package folders (rclpy_compat/, ...) would
+    # shadow the installed packages on ``python -m``'s sys.path[0].
     popen = subprocess.Popen(argv, env=env, stdin=subprocess.DEVNULL, stdout=log, stderr=subprocess.STDOUT,
-                             preexec_fn=_die_with_parent)
+                             cwd=logs_dir, preexec_fn=_die_with_parent)
     log.close()
     return _Child(name, popen, log_path)
 
@@ -97,7 +99,10 @@ def run_processes(parameters_file: Path, bag_dir: Path | None, *, run_info: dict
     """Fly a run with one process per node; record into ``bag_dir`` when given."""
     from rclpy_compat.router import node_environment, start_router
 
+    logs_dir = Path(logs_dir).resolve()
     logs_dir.mkdir(parents=True, exist_ok=True)
+    parameters_file = Path(parameters_file).resolve()
+    bag_dir = Path(bag_dir).resolve() if bag_dir is not None else None
     domain_id = unique_domain_id() if domain_id is None else domain_id
     t0 = time.perf_counter()
     children: list[_Child] = []
@@ -109,7 +114,7 @@ def run_processes(parameters_file: Path, bag_dir: Path | None, *, run_info: dict
             if bag_dir is not None:
                 info_file = logs_dir / "run_info.yaml"
                 info_file.write_text(yaml.safe_dump(run_info or {}, sort_keys=True))
-                files = [str(Path(p)) for p in (attachments or {}).values()]
+                files = [str(Path(p).resolve()) for p in (attachments or {}).values()]
                 rec_args = ros_args + ["-p", f"bag_dir:={bag_dir}", "-p", f"run_info_file:={info_file}"]
                 if files:
                     rec_args += ["-p", "attachment_files:=[" + ",".join(f"'{f}'" for f in files) + "]"]

@@ -119,7 +119,7 @@ def main(args=None) -> int:
     except ConfigError as exc:
         import sys
 
-        print(f"{RECORDER}: error: {exc}", file=sys.stderr)
+        print(f"{RECORDER}: error: {str(exc).removeprefix(RECORDER + ': ')}", file=sys.stderr)
         return 2
     finally:
         if node is not None:

@@ -33,18 +33,24 @@ __all__ = ["SimNodeParameters", "ReentrySimNode", "main"]
 
 @dataclass(frozen=True)
 class SimNodeParameters:
-    scenario_file: str = describe("", "scenario YAML: entry interface and target (required)")
-    vehicle_file: str = describe("", "vehicle YAML; empty: the scenario's, else the shipped IXV-like vehicle")
+    scenario_file: str = describe("", "scenario YAML path: entry interface and target (required)")
+    vehicle_file: str = describe("", "vehicle YAML path; empty: the scenario's, else the shipped IXV-like vehicle")
     gnc_step_s: float = describe(1.0, "GNC step [s]: one plant step per bank command")
-    rk4_substeps: int = describe(1, "RK4 steps per GNC step")
-    real_time_factor: float = describe(0.0, "0: as fast as possible; 1: wall-clock; N: N times faster")
-    command_timeout_s: float = describe(10.0, "wall-clock wait [s] for the bank command of a step")
-    on_missing_command: str = describe("abort", "abort: stop with an error; hold: log and fly the last command")
-    start_timeout_s: float = describe(30.0, "wall-clock wait [s] for the flight software to subscribe")
+    rk4_substeps: int = describe(1, "RK4 integration steps per GNC step [-], >= 1")
+    real_time_factor: float = describe(
+        0.0, "pacing [sim s per wall s]: 0 as fast as possible, 1 wall-clock, N N times faster")
+    command_timeout_s: float = describe(
+        10.0, "wall-clock wait [s] for the bank command of a step before on_missing_command applies")
+    on_missing_command: str = describe(
+        "abort", "when a bank command does not come: abort (stop with an error, exit 1) or hold (log, fly the last one)")
+    start_timeout_s: float = describe(
+        30.0, "wall-clock wait [s] at start for the flight software to subscribe before giving up")
     altitude_floor_m: float = describe(5000.0, "stop below this geodetic altitude [m]")
     max_time_s: float = describe(6000.0, "stop at this flight time [s]")
-    radiative_heating: bool = describe(False, "add Tauber-Sutton radiative heat flux (above 9 km/s)")
-    corridor_warn_margin: float = describe(0.1, "WARN when less than this fraction of a limit is left")
+    radiative_heating: bool = describe(
+        False, "add the Tauber-Sutton radiative heat flux (relevant above 9 km/s) [bool]")
+    corridor_warn_margin: float = describe(
+        0.1, "corridor WARN when less than this fraction of a limit is left [-], in [0, 1)")
 
     def __post_init__(self):
         if not self.scenario_file:
@@ -99,6 +105,7 @@ class ReentrySimNode(Node):
         self.exit_code = 0
         self.failure: str | None = None
         self.steps_published = 0
+        self.command_latencies_s: list[float] = []  # publish of step k -> its bank command (the 4-hop chain)
 
     # -- lockstep -----------------------------------------------------------------------------
     @property
@@ -117,6 +124,7 @@ class ReentrySimNode(Node):
             if not missing:
                 self._state = _RUNNING
                 self._wall_start = now
+                self.get_logger().info(f"the flight software is up after {now - self._created:.2f} s: flying")
                 self._publish_step()
             elif now - self._created > self.params.start_timeout_s:
                 self._fail(f"the flight software did not subscribe within {self.params.start_timeout_s:g} s "
@@ -146,6 +154,7 @@ class ReentrySimNode(Node):
         stamp, bank, _, _ = read_vector3_stamped(msg)
         if stamp != self._step_ns:
             return  # not the command of the step being flown
+        self.command_latencies_s.append(time.monotonic() - self._published_at)
         if self.plant.stopped:
             self._finish()
             return
@@ -164,7 +173,11 @@ class ReentrySimNode(Node):
     def _finish(self):
         reason = self.plant.stop_reason
         level = self.get_logger().info if reason == StopReason.MACH_TRIGGER else self.get_logger().warning
-        level(f"flight ended at t = {self.plant.time_s:.3f} s: {StopReason.DESCRIPTIONS.get(reason, reason)}")
+        lat = sorted(self.command_latencies_s)
+        p50, p90 = (lat[len(lat) // 2], lat[(9 * len(lat)) // 10]) if lat else (math.nan, math.nan)
+        level(f"flight ended at t = {self.plant.time_s:.3f} s: {StopReason.DESCRIPTIONS.get(reason, reason)} "
+              f"({self.steps_published} steps in {time.monotonic() - self._wall_start:.2f} s of wall time; "
+              f"step -> command latency p50 {p50 * 1e3:.2f} ms, p90 {p90 * 1e3:.2f} ms)")
         self._state = _DONE
 
     def _fail(self, message: str):
