@@ -1,5 +1,8 @@
 """In-process mode: the four nodes (and the recorder) in one process on a deterministic executor.
 
+On rclpy_compat the recording taps ``publish()`` (:class:`PublishTap`); on real rclpy it is a
+:class:`RecorderNode` on the same executor.
+
 The nodes are the same classes that run as separate processes; here they share one
 context and one SingleThreadedExecutor, added in a fixed order, so a run is
 repeatable bit for bit. Every node reads the run's parameter file, as a process would.
@@ -14,10 +17,10 @@ from typing import Callable
 from control_node.control_node import ControlNode
 from guidance_node.guidance_node import GuidanceNode
 from navigation_node.navigation_node import NavigationNode
-from reentry_common.ros import executors, rclpy
+from reentry_common.ros import USING_REAL_RCLPY, executors, rclpy
 from reentry_sim_node.sim_node import ReentrySimNode
 
-from .recorder_node import RecorderNode
+from .recorder_node import PublishTap, RecorderNode
 
 __all__ = ["NodeRunResult", "run_in_process"]
 
@@ -27,6 +30,7 @@ class NodeRunResult:
     exit_code: int  # 0: the plant flew to a stop condition
     failure: str | None  # the one line saying what went wrong
     wall_time_s: float
+    command_latency_s: tuple[float, float] = (float("nan"), float("nan"))  # p50, p90: step -> its command
 
 
 def run_in_process(parameters_file: Path, bag_dir: Path | None = None, *, run_info: dict | None = None,
@@ -39,8 +43,12 @@ def run_in_process(parameters_file: Path, bag_dir: Path | None = None, *, run_in
     t0 = time.perf_counter()
     rclpy.init(args=args)
     nodes = []
+    tap = None
     try:
-        if bag_dir is not None:  # first, so its subscriptions exist before anything is published
+        if bag_dir is not None and not USING_REAL_RCLPY:
+            tap = PublishTap(bag_dir, run_info, attachments)
+            rclpy.get_default_context().add_publish_hook(tap)
+        elif bag_dir is not None:  # first, so its subscriptions exist before anything is published
             nodes.append(RecorderNode(run_info=run_info, attachments=attachments))
         plant = ReentrySimNode()
         nodes += [plant, NavigationNode(), GuidanceNode(), ControlNode()]
@@ -53,8 +61,12 @@ def run_in_process(parameters_file: Path, bag_dir: Path | None = None, *, run_in
             if progress is not None and plant.steps_published // 50 != reported:
                 reported = plant.steps_published // 50
                 progress(plant.plant.time_s)
-        return NodeRunResult(plant.exit_code, plant.failure, time.perf_counter() - t0)
+        lat = sorted(plant.command_latencies_s) or [float("nan")]
+        return NodeRunResult(plant.exit_code, plant.failure, time.perf_counter() - t0,
+                             (lat[len(lat) // 2], lat[(9 * len(lat)) // 10]))
     finally:
         for node in reversed(nodes):
             node.destroy_node()
+        if tap is not None:
+            tap.close()
         rclpy.try_shutdown()

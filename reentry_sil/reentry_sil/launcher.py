@@ -1,10 +1,10 @@
 """Separate-process mode: one process per node, over a zenoh router on loopback.
 
-The launcher starts, in order: the router (its own port), the recorder (and waits until it
-records), then the four nodes, each ``python -m <module> --ros-args --params-file FILE``
+The launcher starts the router (its own port), then the recorder and the four nodes at once, each ``python -m <module> --ros-args --params-file FILE``
 with rmw_zenoh's environment (``RMW_IMPLEMENTATION``, ``ROS_DOMAIN_ID``,
 ``ZENOH_CONFIG_OVERRIDE``). A fresh router port and domain id per run keep two runs on one
-machine apart. The run ends when the plant exits; the recorder then drains and closes the
+machine apart. The plant flies once the chain and the recorder subscribe. The run ends when
+the plant exits; the recorder then drains and closes the
 bag. A node that exits early, Ctrl-C, or a timeout stops every child (SIGTERM, then SIGKILL)
 and the result names the node that failed; each child also dies with the launcher
 (``PR_SET_PDEATHSIG``), so no process is left behind.
@@ -111,6 +111,7 @@ def run_processes(parameters_file: Path, bag_dir: Path | None, *, run_info: dict
         env["PYTHONUNBUFFERED"] = "1"
         ros_args = ["--ros-args", "--params-file", str(parameters_file)]
         try:
+            node_args = ros_args
             if bag_dir is not None:
                 info_file = logs_dir / "run_info.yaml"
                 info_file.write_text(yaml.safe_dump(run_info or {}, sort_keys=True))
@@ -118,13 +119,12 @@ def run_processes(parameters_file: Path, bag_dir: Path | None, *, run_info: dict
                 rec_args = ros_args + ["-p", f"bag_dir:={bag_dir}", "-p", f"run_info_file:={info_file}"]
                 if files:
                     rec_args += ["-p", "attachment_files:=[" + ",".join(f"'{f}'" for f in files) + "]"]
-                recorder = _spawn(RECORDER, [sys.executable, "-m", "reentry_sil.recorder_node", *rec_args],
-                                  env, logs_dir)
-                children.append(recorder)
-                if not _wait_for_line(recorder, "recording to", 30.0):
-                    return _failed(children, t0, f"{RECORDER} did not start: {recorder.last_error_line()}")
+                children.append(_spawn(RECORDER, [sys.executable, "-m", "reentry_sil.recorder_node", *rec_args],
+                                       env, logs_dir))
+                # The plant starts flying once the recorder hears every topic (and the chain is up).
+                node_args = ros_args + ["-p", f"{PLANT}:recorder_node:={RECORDER}"]
             for name, module in NODE_MODULES.items():
-                children.append(_spawn(name, [sys.executable, "-m", module, *ros_args], env, logs_dir))
+                children.append(_spawn(name, [sys.executable, "-m", module, *node_args], env, logs_dir))
             plant = children[-1]
             deadline = time.monotonic() + timeout_s
             while True:
@@ -140,12 +140,9 @@ def run_processes(parameters_file: Path, bag_dir: Path | None, *, run_info: dict
                 if progress is not None:
                     progress(time.perf_counter() - t0)
                 time.sleep(0.02)
-            nodes = [c for c in children if c.name != RECORDER]
-            _stop(nodes)
-            if bag_dir is not None:
-                _stop([c for c in children if c.name == RECORDER], timeout_s=10.0)
+            _stop(children, timeout_s=10.0)  # the recorder drains what is still arriving, then closes the bag
             failure = None if rc == 0 else f"{PLANT} exited with status {rc}: {plant.last_error_line()}"
-            return NodeRunResult(rc, failure, time.perf_counter() - t0)
+            return NodeRunResult(rc, failure, time.perf_counter() - t0, _latency_from_log(plant.log_path))
         except KeyboardInterrupt:
             _stop(children)
             raise
@@ -156,6 +153,19 @@ def run_processes(parameters_file: Path, bag_dir: Path | None, *, run_info: dict
 def _failed(children, t0, message) -> NodeRunResult:
     _stop(children)
     return NodeRunResult(1, message, time.perf_counter() - t0)
+
+
+def _latency_from_log(path: Path) -> tuple[float, float]:
+    """(p50, p90) of the step -> command latency the plant logs when the flight ends."""
+    import re
+
+    try:
+        found = re.findall(r"latency p50 ([0-9.]+) ms, p90 ([0-9.]+) ms", path.read_text(errors="replace"))
+    except OSError:
+        found = []
+    if not found:
+        return float("nan"), float("nan")
+    return float(found[-1][0]) / 1e3, float(found[-1][1]) / 1e3
 
 
 def _wait_for_line(child: _Child, text: str, timeout_s: float) -> bool:

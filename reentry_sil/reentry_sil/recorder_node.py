@@ -19,7 +19,7 @@ from reentry_common.topics import TOPICS
 
 from .bag import BagWriter, QosProfile
 
-__all__ = ["RECORDER", "RecorderNode", "cdr_stamp_ns", "main"]
+__all__ = ["RECORDER", "RecorderNode", "PublishTap", "cdr_stamp_ns", "main"]
 
 RECORDER = "reentry_recorder"
 _TIME = struct.Struct("<iI")
@@ -31,6 +31,25 @@ def cdr_stamp_ns(cdr: bytes) -> int:
         raise ValueError("expected little-endian CDR (encapsulation 00 01)")
     sec, nanosec = _TIME.unpack_from(cdr, 4)
     return sec * 1_000_000_000 + nanosec
+
+
+class PublishTap:
+    """In-process recording on rclpy_compat: written at ``publish()`` through the context's publish
+    hook (rclpy_compat's own addition), so the recorder costs no executor work; the bag's content
+    is what :class:`RecorderNode` writes (same topics, log time = stamp), in publication order."""
+
+    def __init__(self, bag_dir: Path, run_info: dict | None = None, attachments: dict | None = None):
+        self.writer = BagWriter(Path(bag_dir), run_info=run_info or {}, attachments=attachments or {})
+        self._topics = {t.name for t in TOPICS}
+        for t in TOPICS:
+            self.writer.add_topic(t.name, t.type, QosProfile(depth=t.depth))
+
+    def __call__(self, topic_name, typename, cdr, qos, source_timestamp_ns):
+        if topic_name in self._topics:
+            self.writer.write(topic_name, cdr_stamp_ns(cdr), cdr)
+
+    def close(self):
+        self.writer.close()
 
 
 class RecorderNode(Node):

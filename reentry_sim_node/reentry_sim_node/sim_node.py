@@ -51,6 +51,8 @@ class SimNodeParameters:
         False, "add the Tauber-Sutton radiative heat flux (relevant above 9 km/s) [bool]")
     corridor_warn_margin: float = describe(
         0.1, "corridor WARN when less than this fraction of a limit is left [-], in [0, 1)")
+    recorder_node: str = describe(
+        "", "a recorder node that must subscribe to every contract topic before the first step (empty: none)")
 
     def __post_init__(self):
         if not self.scenario_file:
@@ -92,6 +94,9 @@ class ReentrySimNode(Node):
         cmd = topic("/control/bank_command")
         self.create_subscription(message_type(cmd.type), cmd.name, self._on_bank_command, cmd.depth)
         self._outputs = contract_outputs(PLANT)
+        if p.recorder_node:  # the recorder must hear every topic from the first step on
+            for t in TOPICS:
+                self._outputs[t.name] = tuple(self._outputs.get(t.name, ())) + (p.recorder_node,)
         # The plant is the clock source: its own polling runs on the steady clock, whatever use_sim_time says.
         self._ticker = self.create_timer(0.005, self._tick, clock=ros_clock.Clock(clock_type=ros_clock.ClockType.STEADY_TIME))
 
@@ -193,12 +198,13 @@ class ReentrySimNode(Node):
         fp = out.flight
         types, pub = self._types, self._pub
 
-        clock = types["/clock"]()
-        set_time(clock.clock, t_ns)
-        pub["/clock"].publish(clock)
+        # The navigation's inputs first, so the chain starts while the rest goes out.
         pub["/sim/odometry"].publish(
             fill_odometry(types["/sim/odometry"](), t_ns, out.position_ecef_m, out.orientation_xyzw, out.velocity_body_mps))
         pub["/sim/imu"].publish(fill_imu(types["/sim/imu"](), t_ns, out.orientation_xyzw, out.specific_force_body_mps2))
+        clock = types["/clock"]()
+        set_time(clock.clock, t_ns)
+        pub["/clock"].publish(clock)
         fix = types["/sim/navsat"]()
         set_stamp(fix, t_ns, "earth")
         fix.latitude, fix.longitude, fix.altitude = math.degrees(fp.latitude_rad), math.degrees(fp.longitude_rad), fp.altitude_m

@@ -1,0 +1,101 @@
+#!/usr/bin/env python3
+"""Benchmarks of a whole run (not timed tests): run them by hand and quote the numbers.
+
+Prints, for the IXV scenario:
+  * pre-flight planning (footprint + pre-entry sweep), the direct loop's flight;
+  * the in-process run (four nodes + recorder on one executor) and the separate-process run
+    (router, recorder, four node processes): flight wall time and total wall time;
+  * the per-step latency of the four-hop chain (the plant's publication of a step to its bank
+    command: navigation, guidance, control and the transport), p50 and p90;
+  * the recording overhead (in-process with and without the recorder);
+  * the peak resident memory of a whole `reentry-sil run` process tree (per process: the
+    largest of them).
+
+Usage: scripts/bench.py [--scenario S] [--repeats N]
+"""
+import argparse
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def _best(fn, repeats):
+    results = [fn() for _ in range(repeats)]
+    return min(results, key=lambda r: r[0])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--scenario", type=Path, default=REPO / "scenarios" / "ixv_nominal.yaml")
+    ap.add_argument("--repeats", type=int, default=3)
+    args = ap.parse_args()
+
+    from reentry_sil.closed_loop import fly_closed_loop
+    from reentry_sil.in_process import run_in_process
+    from reentry_sil.launcher import run_processes
+    from reentry_sil.mission import prepare_mission
+    from reentry_sil.run_parameters import dataclass_for, write_parameters_file
+
+    t0 = time.perf_counter()
+    setup = prepare_mission(args.scenario, None, {})
+    print(f"pre-flight planning (corridor, footprint, pre-entry sweep): {time.perf_counter() - t0:.2f} s")
+    gp = dataclass_for("guidance_node", setup.params["guidance_node"])
+    cp = dataclass_for("control_node", setup.params["control_node"])
+    import math
+
+    direct = [fly_closed_loop(setup.scenario, setup.vehicle, gp, cp, setup.settings,
+                              pre_entry_bank_rad=math.radians(gp.pre_entry_bank_deg)).wall_time_s
+              for _ in range(args.repeats)]
+    print(f"direct loop flight: {min(direct):.3f} s (best of {args.repeats})")
+
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        params = write_parameters_file(setup.params, tmp / "parameters.yaml")
+        runs = {}
+        for label, record in (("in-process, recording", True), ("in-process, no recorder", False)):
+            walls, lats = [], []
+            for i in range(args.repeats):
+                bag = tmp / f"ip{label[:5]}{record}{i}" if record else None
+                r = run_in_process(params, bag)
+                walls.append(r.wall_time_s)
+                lats.append(r.command_latency_s)
+            runs[label] = min(walls)
+            p50 = statistics.median(x[0] for x in lats) * 1e3
+            p90 = statistics.median(x[1] for x in lats) * 1e3
+            print(f"{label}: flight {min(walls):.3f} s (best of {args.repeats}); step -> command p50 {p50:.2f} ms, "
+                  f"p90 {p90:.2f} ms")
+        overhead = runs["in-process, recording"] / runs["in-process, no recorder"] - 1.0
+        print(f"recording overhead (in-process): {100 * overhead:+.1f} %")
+        walls, lats = [], []
+        for i in range(args.repeats):
+            t1 = time.perf_counter()
+            r = run_processes(params, tmp / f"pr{i}" / "bag", logs_dir=tmp / f"pr{i}" / "logs", run_info={})
+            walls.append((time.perf_counter() - t1, r.wall_time_s))
+            lats.append(r.command_latency_s)
+            if r.exit_code != 0:
+                sys.exit(f"bench: separate-process run failed: {r.failure}")
+        best = min(walls)
+        print(f"separate processes: run {best[0]:.2f} s wall (router, recorder, 4 nodes: start to stop; best of "
+              f"{args.repeats}); step -> command p50 {statistics.median(x[0] for x in lats) * 1e3:.2f} ms, "
+              f"p90 {statistics.median(x[1] for x in lats) * 1e3:.2f} ms")
+
+        exe = Path(sys.executable).parent / "reentry-sil"
+        for mode in ("in-process", "processes"):
+            before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+            t1 = time.perf_counter()
+            subprocess.run([str(exe), "run", "--scenario", str(args.scenario), "--out", str(tmp / f"cli-{mode}"),
+                            "--mode", mode], check=True, capture_output=True)
+            wall = time.perf_counter() - t1
+            peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+            print(f"`reentry-sil run --mode {mode}`: {wall:.2f} s wall in all; peak RSS of its largest process "
+                  f"{max(peak, before) / 1024:.0f} MB")
+
+
+if __name__ == "__main__":
+    main()
