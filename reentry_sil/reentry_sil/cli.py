@@ -6,6 +6,8 @@
 * ``run ... --open-loop-bank-deg B``: fly the plant alone with a constant bank.
 * ``footprint --scenario S --out D``: fly the steep and shallow boundary profiles, write
   ``D/footprint.json`` with ``min_range_km`` and ``max_range_km``.
+* Bag tools (docs/logging.md): ``info BAG``, ``export BAG --csv DIR``, ``replay BAG [--rate R]
+  [--topics T ...]``, ``regress BAG [--set NODE.PARAM=VALUE ...] [--tolerance T]``, ``recover BAG``.
 
 User mistakes (bad files, bad values, an unreachable target) end with one line on stderr and exit
 status 2, never a traceback.
@@ -63,7 +65,51 @@ def build_parser() -> argparse.ArgumentParser:
     )
     fp = sub.add_parser("footprint", help="fly the steep and shallow boundary profiles and write footprint.json")
     _common(fp)
+    _bag_commands(sub)
     return parser
+
+
+def _nonnegative(text: str) -> float:
+    value = _finite(text)
+    if value < 0.0:
+        raise argparse.ArgumentTypeError(f"expected a number >= 0, got '{text}'")
+    return value
+
+
+def _bag_commands(sub) -> None:
+    """info, export, replay, regress, recover: thin wrappers of reentry_sil.bag / .replay / .regress."""
+    bag_help = "bag directory (metadata.yaml + .mcap) or its .mcap file"
+    info = sub.add_parser("info", help="summarise a bag: topics, types, counts, rates, duration, run info")
+    info.add_argument("bag", type=Path, metavar="BAG", help=bag_help)
+    info.add_argument("--json", action="store_true", help="print bag_info as JSON instead of text")
+    exp = sub.add_parser("export", help="write one CSV per topic with flattened fields")
+    exp.add_argument("bag", type=Path, metavar="BAG", help=bag_help)
+    exp.add_argument("--csv", required=True, type=Path, metavar="DIR", help="output folder (created)")
+    exp.add_argument("--topics", nargs="+", metavar="TOPIC", help="only these topics")
+    rep = sub.add_parser("replay", help="republish a bag with /clock in time order (like ros2 bag play --clock)")
+    rep.add_argument("bag", type=Path, metavar="BAG", help=bag_help)
+    rep.add_argument("--rate", type=_nonnegative, default=1.0, metavar="R",
+                     help="1: recorded pace in wall time (default); R: R times faster; 0: as fast as possible")
+    rep.add_argument("--topics", nargs="+", metavar="TOPIC", help="only these topics (/clock is always published)")
+    rep.add_argument("--wait-for-subscribers", action="store_true",
+                     help="hold the first message until every replayed topic has a subscriber")
+    rep.add_argument("--wait-timeout", type=_nonnegative, default=30.0, metavar="S",
+                     help="give up waiting for subscribers after S seconds (default 30)")
+    rep.add_argument("--stand-in", metavar="NODE",
+                     help="take this node's name and subscribe to its contract inputs, so the nodes downstream "
+                          "start (e.g. reentry_sim_node, to drive navigation, guidance and control from a log)")
+    reg = sub.add_parser("regress", help="re-run navigation, guidance and control on a bag's recorded inputs "
+                                         "and compare every output message with the recording")
+    reg.add_argument("bag", type=Path, metavar="BAG", help=bag_help)
+    reg.add_argument("--set", action="append", metavar="NODE.PARAM=VALUE",
+                     help="override a recorded parameter, e.g. control_node.bank_rate_limit_deg_s=10.0; repeatable")
+    reg.add_argument("--params-file", type=Path, metavar="YAML", action="append",
+                     help="ROS-layout parameters applied over the recorded ones (for bags without a "
+                          "parameters.yaml attachment); repeatable")
+    reg.add_argument("--tolerance", type=_nonnegative, default=0.0, metavar="T",
+                     help="relative tolerance on floats (default 0: exact)")
+    rec = sub.add_parser("recover", help="rewrite a bag left by a killed run with a summary, for every reader")
+    rec.add_argument("bag", type=Path, metavar="BAG", help="bag directory")
 
 
 def _overrides(args) -> dict:
@@ -157,6 +203,97 @@ def _cmd_run(args) -> int:
     return 0
 
 
+def _bag_error(exc) -> ConfigError:
+    return ConfigError(str(exc))
+
+
+def _existing_bag(path: Path) -> Path:
+    if not path.exists():
+        raise ConfigError(f"bag not found: {path}")
+    return path
+
+
+def _cmd_info(args) -> int:
+    import json
+
+    from .bag import BagError, bag_info, format_bag_info
+
+    try:
+        info = bag_info(_existing_bag(args.bag))
+    except BagError as exc:
+        raise _bag_error(exc) from None
+    print(json.dumps(info, indent=2) if args.json else format_bag_info(info))
+    return 0
+
+
+def _cmd_export(args) -> int:
+    from .bag import BagError, export_csv
+
+    try:
+        written = export_csv(_existing_bag(args.bag), args.csv, args.topics)
+    except BagError as exc:
+        raise _bag_error(exc) from None
+    if args.topics and not written:
+        raise ConfigError(f"--topics: none of {', '.join(args.topics)} has messages in {args.bag}")
+    print(f"exported {len(written)} topics to {args.csv}")
+    return 0
+
+
+def _cmd_replay(args) -> int:
+    from .replay import replay_bag
+
+    rate = "as fast as possible" if args.rate == 0 else f"rate {args.rate:g}"
+    print(f"replaying {args.bag} ({rate})", file=sys.stderr, flush=True)
+    shown = {"t": -math.inf}
+
+    def progress(_count: int, t_ns: int):  # paced replays only: a fast one is over at once
+        if args.rate > 0 and t_ns / 1e9 - shown["t"] >= 100.0:
+            shown["t"] = t_ns / 1e9
+            print(f"  replaying: t = {shown['t']:6.0f} s", file=sys.stderr, flush=True)
+
+    res = replay_bag(_existing_bag(args.bag), rate=args.rate, topics=args.topics,
+                     wait_for_subscribers=args.wait_for_subscribers, wait_timeout_s=args.wait_timeout,
+                     stand_in=args.stand_in, progress=progress)
+    clock = "from the bag" if res.clock_from_bag else "made from the log times"
+    print(f"replay: published {res.published} messages on {len(res.per_topic)} topics "
+          f"({res.per_topic.get('/clock', 0)} /clock, {clock}), sim time {res.first_ns / 1e9:.3f} s to "
+          f"{res.last_ns / 1e9:.3f} s, in {res.wall_time_s:.2f} s of wall time")
+    return 0
+
+
+def _cmd_regress(args) -> int:
+    import os
+
+    bag = _existing_bag(args.bag)
+    os.environ.setdefault("REENTRY_SIL_RUNTIME", "compat")  # the in-process bus, before any node import
+    from .regress import format_result, regress_bag
+    from .run_parameters import parse_set_options
+
+    result = regress_bag(bag, parse_set_options(args.set), tolerance=args.tolerance,
+                         params_files=args.params_file)
+    print(format_result(result))
+    return 0 if result.ok else 1
+
+
+def _cmd_recover(args) -> int:
+    from .bag import BagError, bag_info, recover
+
+    try:
+        if bag_info(_existing_bag(args.bag))["complete"]:
+            print(f"{args.bag} is complete (summary and footer present): nothing to recover")
+            return 0
+        res = recover(args.bag)
+    except BagError as exc:
+        raise _bag_error(exc) from None
+    state = "was complete already" if res["was_complete"] else f"dropped {res['dropped_bytes']} bytes of torn tail"
+    print(f"recovered {res['path']}: {res['messages']} messages in {res['chunks']} chunks ({state})")
+    return 0
+
+
+COMMANDS = {"run": _cmd_run, "footprint": _cmd_footprint, "info": _cmd_info, "export": _cmd_export,
+            "replay": _cmd_replay, "regress": _cmd_regress, "recover": _cmd_recover}
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     try:
@@ -164,13 +301,18 @@ def main(argv: list[str] | None = None) -> int:
         if args.command is None:
             parser.print_help()
             return EXIT_USAGE
-        return {"run": _cmd_run, "footprint": _cmd_footprint}[args.command](args)
+        return COMMANDS[args.command](args)
     except ConfigError as exc:
         print(f"{PROG}: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
         print(f"{PROG}: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # output piped into `head` and the like: stop quietly (Python's recipe)
+        import os
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
 
 
 if __name__ == "__main__":
