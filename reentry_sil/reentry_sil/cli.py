@@ -1,13 +1,15 @@
 """``reentry-sil``: the command line of the re-entry GNC software-in-the-loop.
 
-* ``run --scenario S --out D``: plan the pre-entry bank, fly closed loop (guidance + control),
-  write ``D/report.json`` and print the thesis-style terminal table. The target must lie inside
-  the entry point's footprint (computed first); otherwise the run is refused before flight.
+* ``run --scenario S --out D [--mode in-process|processes|direct]``: plan the pre-entry bank, fly
+  closed loop through the four nodes, write ``D/parameters.yaml``, ``D/bag/``, ``D/report.json``
+  and ``D/plots/``, and print the thesis-style terminal table. The target must lie inside the
+  entry point's footprint (computed first); otherwise the run is refused before flight.
 * ``run ... --open-loop-bank-deg B``: fly the plant alone with a constant bank.
 * ``footprint --scenario S --out D``: fly the steep and shallow boundary profiles, write
   ``D/footprint.json`` with ``min_range_km`` and ``max_range_km``.
 * Bag tools (docs/logging.md): ``info BAG``, ``export BAG --csv DIR``, ``replay BAG [--rate R]
-  [--topics T ...]``, ``regress BAG [--set NODE.PARAM=VALUE ...] [--tolerance T]``, ``recover BAG``.
+  [--topics T ...]``, ``regress BAG [--set NODE.PARAM=VALUE ...] [--tolerance T]``, ``recover BAG``,
+  ``plot BAG [--out DIR]``.
 
 User mistakes (bad files, bad values, an unreachable target) end with one line on stderr and exit
 status 2, never a traceback.
@@ -110,6 +112,9 @@ def _bag_commands(sub) -> None:
                      help="relative tolerance on floats (default 0: exact)")
     rec = sub.add_parser("recover", help="rewrite a bag left by a killed run with a summary, for every reader")
     rec.add_argument("bag", type=Path, metavar="BAG", help="bag directory")
+    plot = sub.add_parser("plot", help="draw the run's plots (PNG) from a bag")
+    plot.add_argument("bag", type=Path, metavar="BAG", help="bag directory")
+    plot.add_argument("--out", type=Path, help="folder for the PNG files (default: BAG/../plots)")
 
 
 def _overrides(args) -> dict:
@@ -200,6 +205,27 @@ def _cmd_run(args) -> int:
     path = write_report(report, args.out)
     print(format_terminal_table(report))
     print(f"report: {path}")
+    bag = args.out / "bag"
+    if "bag" in report:
+        from .plots import make_plots
+
+        files = make_plots(bag, args.out / "plots")
+        print(f"plots: {len(files)} PNG files in {args.out / 'plots'}")
+    return 0
+
+
+def _cmd_plot(args) -> int:
+    from .bag import BagError
+    from .plots import make_plots
+
+    bag = _existing_bag(args.bag)
+    out = args.out or bag.resolve().parent / "plots"
+    try:
+        files = make_plots(bag, out)
+    except BagError as exc:
+        raise _bag_error(exc) from None
+    for f in files:
+        print(f)
     return 0
 
 
@@ -291,7 +317,7 @@ def _cmd_recover(args) -> int:
 
 
 COMMANDS = {"run": _cmd_run, "footprint": _cmd_footprint, "info": _cmd_info, "export": _cmd_export,
-            "replay": _cmd_replay, "regress": _cmd_regress, "recover": _cmd_recover}
+            "replay": _cmd_replay, "regress": _cmd_regress, "recover": _cmd_recover, "plot": _cmd_plot}
 
 
 def main(argv: list[str] | None = None) -> int:
