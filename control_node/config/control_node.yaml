@@ -9,7 +9,7 @@ control_node:
     kd: 1300.0                        # [s]
     derivative_filter_n_rps: 0.7692   # N [rad/s]
     derivative_on_measurement: false  # true: derivative of the measured drag (no kick on reference steps)
-    gain_multiplier: 0.35             # on Kp, Ki, Kd (thesis conclusions: gains often halved)
+    gain_multiplier: 0.04             # on Kp, Ki, Kd (tuned: 0.35 limit-cycled 0-90 deg at high q)
     cos_bank_min: 0.0                 # PID output saturation, u = cos(bank)
     cos_bank_max: 1.0
     bank_min_deg: 0.0                 # bank magnitude limits

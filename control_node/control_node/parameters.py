@@ -12,6 +12,7 @@ from dataclasses import dataclass, fields
 from pathlib import Path
 
 from reentry_common.config import ConfigError, Section, load_yaml_mapping
+from reentry_common.node_parameters import describe
 
 __all__ = ["ControlParameters", "load_control_parameters", "default_control_parameters_path", "NODE_NAME"]
 
@@ -38,18 +39,20 @@ class ControlParameters:
     bank_rate_limit_deg_s : rate limit of the signed bank (thesis L681-L682: 12 deg/s).
     """
 
-    gain_schedule: str = "table18"
-    kp: float = 50.0
-    ki: float = 2.4
-    kd: float = 1300.0
-    derivative_filter_n_rps: float = 0.7692
-    derivative_on_measurement: bool = False
-    gain_multiplier: float = 0.35
-    cos_bank_min: float = 0.0
-    cos_bank_max: float = 1.0
-    bank_min_deg: float = 0.0
-    bank_max_deg: float = 90.0
-    bank_rate_limit_deg_s: float = 12.0
+    gain_schedule: str = describe(
+        "table18", "table18: Kp, Kd linear in dynamic pressure (thesis Table 18); constant: kp, ki, kd (Table 14)")
+    kp: float = describe(50.0, "proportional gain on the drag error in g [-] (constant schedule)")
+    ki: float = describe(2.4, "integral gain on the drag error in g [1/s] (both schedules)")
+    kd: float = describe(1300.0, "derivative gain on the drag error in g [s] (constant schedule)")
+    derivative_filter_n_rps: float = describe(0.7692, "bandwidth N of the derivative filter [rad/s]")
+    derivative_on_measurement: bool = describe(
+        False, "true: filtered derivative of the measured drag (no kick on reference steps); false: of the error")
+    gain_multiplier: float = describe(0.04, "common factor on Kp, Ki and Kd [-], in (0, 100]")
+    cos_bank_min: float = describe(0.0, "lower saturation of the PID output u = cos(bank) [-], in [-1, 1]")
+    cos_bank_max: float = describe(1.0, "upper saturation of the PID output u = cos(bank) [-], in [-1, 1]")
+    bank_min_deg: float = describe(0.0, "smallest bank magnitude commanded [deg]")
+    bank_max_deg: float = describe(90.0, "largest bank magnitude commanded [deg], at most 180")
+    bank_rate_limit_deg_s: float = describe(12.0, "rate limit of the signed bank command [deg/s], in (0, 360]")
 
     def __post_init__(self):
         if not isinstance(self.derivative_on_measurement, bool):

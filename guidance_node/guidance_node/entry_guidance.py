@@ -23,6 +23,7 @@ Fig. 48-50, evaluated on the corridor grid over the rest of the segment).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 from typing import NamedTuple
 
@@ -148,10 +149,11 @@ class EntryGuidance:
     def _c1_bounds(self, profile: ReferenceProfile, speed: float) -> tuple[float, float]:
         """C1 range keeping the quadratic between ceiling + margin and upper limit - margin on [V2, V] (Fig. 48)."""
         c = self.model.corridor
-        w = c.window(profile.heat_rate_end_speed_mps, speed)
-        vs = c.velocity_mps[w]
-        if vs.size == 0:
-            vs = np.array([profile.heat_rate_end_speed_mps, speed])
+        v2 = profile.heat_rate_end_speed_mps
+        w = c.window(v2, speed)
+        # The grid points inside [V2, V] and both ends (interpolated): the bound is continuous in V
+        # (grid points only made it a staircase, a 0.05 m/s^2 reference ripple each 10 m/s with C1 on it).
+        vs = np.concatenate(([min(v2, speed)], c.velocity_mps[w], [speed]))
         vk = vs / 1000.0
         q = profile.c1 + profile.c2 * vk + profile.c3 * vk * vk
         upper = np.interp(vs, c.velocity_mps, c.upper_drag_mps2) - self.params.upper_limit_margin_mps2
@@ -233,9 +235,10 @@ class EntryGuidance:
 
         if self.phase == Phase.TRANSITION:
             drag_ref = profile.transition_drag_mps2(energy)
-        elif self.phase == Phase.CONSTANT_DRAG:
-            drag_ref = profile.constant_drag_mps2
         else:
+            # Heat-rate and constant-drag phases fly the same curve: Q(V) above the junction V2, D0
+            # below it, continuous at V2 (Q(V2) = D0). The constant-drag phase starts at V2 + 300 m/s
+            # (the corrected term changes from C1 to D0 there), not the reference.
             drag_ref = profile.heat_rate_drag_mps2(speed) if speed > profile.heat_rate_end_speed_mps \
                 else profile.constant_drag_mps2
 
@@ -300,12 +303,16 @@ class EntryGuidance:
         v3 = profile.constant_drag_end_speed_mps
         d0 = profile.constant_drag_mps2
         dr = p.range_error_gain * (range_to_go - self._predicted_range(profile, speed, energy))
-        sens = constant_drag_range_derivative(speed, v3, d0)
+        sens = constant_drag_range_derivative(min(speed, profile.heat_rate_end_speed_mps), v3, d0)
         if sens < 0.0:
             step = max(-p.constant_drag_step_max_mps2, min(p.constant_drag_step_max_mps2, dr / sens))
             d0_min, d0_max = self._d0_bounds(profile, speed)
             d0 = min(d0_max, max(d0_min, d0 + step))
-        return self._with_transition_through_d0(replace(profile, constant_drag_mps2=d0))
+        profile = self._with_transition_through_d0(replace(profile, constant_drag_mps2=d0))
+        # V2 follows D0 (the root on the falling branch is unique, so no upper search bound is needed).
+        v2 = heat_rate_junction_speed(profile.c1, profile.c2, profile.c3, d0, v3, math.inf,
+                                      fallback=profile.heat_rate_end_speed_mps)
+        return replace(profile, heat_rate_end_speed_mps=v2)
 
     def _correct_transition(self, profile: ReferenceProfile, speed: float, energy: float, range_to_go: float):
         """Thesis Fig. 54: c from the range error, per-step limited, c_min <= c <= c_max(V)."""

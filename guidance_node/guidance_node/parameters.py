@@ -12,6 +12,7 @@ from dataclasses import dataclass, fields
 from pathlib import Path
 
 from reentry_common.config import ConfigError, Section, load_yaml_mapping
+from reentry_common.node_parameters import describe
 
 __all__ = ["GuidanceParameters", "load_guidance_parameters", "default_guidance_parameters_path", "NODE_NAME"]
 
@@ -53,31 +54,48 @@ class GuidanceParameters:
         lateral_reversal_min_speed_mps: no reversal below this speed.
     """
 
-    pre_entry_end_dynamic_pressure_pa: float = 478.8
-    pre_entry_bank_deg: float = 40.0
-    pre_entry_sweep_min_deg: float = 10.0
-    pre_entry_sweep_max_deg: float = 70.0
-    pre_entry_sweep_count: int = 11
-    heat_rate_reference_wpm2: float = 600_000.0
-    heat_rate_end_speed_mps: float = 5000.0
-    constant_drag_end_speed_mps: float = 2000.0
-    constant_drag_search_step_mps: float = 100.0
-    upper_limit_margin_mps2: float = 2.0
-    heat_rate_ceiling_margin_mps2: float = 1.0
-    constant_drag_ceiling_margin_mps2: float = 3.0
-    transition_slope_min: float = 1.0e-9
-    transition_slope_max: float = 2.0e-5
-    range_error_gain: float = 1.0
-    heat_rate_switch_margin_mps: float = 300.0
-    heat_rate_c1_step_max_mps2: float = 0.4
-    constant_drag_recentre_step_mps2: float = 0.05
-    constant_drag_step_max_mps2: float = 0.005
-    transition_slope_step_max: float = 2.0e-8
-    lateral_deadband_high_speed_deg: float = 10.0
-    lateral_deadband_high_speed_mps: float = 4000.0
-    lateral_deadband_low_speed_deg: float = 4.0
-    lateral_deadband_low_speed_mps: float = 1000.0
-    lateral_reversal_min_speed_mps: float = 600.0
+    pre_entry_end_dynamic_pressure_pa: float = describe(
+        478.8, "pre-entry ends when the dynamic pressure reaches this [Pa] (478.8 Pa = 10 lb/ft^2)")
+    pre_entry_bank_deg: float = describe(
+        40.0, "bank magnitude held in pre-entry when no pre-flight plan gives one [deg], in (0, 90]")
+    pre_entry_sweep_min_deg: float = describe(10.0, "smallest bank of the pre-flight pre-entry sweep [deg]")
+    pre_entry_sweep_max_deg: float = describe(70.0, "largest bank of the pre-flight pre-entry sweep [deg]")
+    pre_entry_sweep_count: int = describe(11, "number of equidistant banks of the pre-entry sweep [-], >= 2")
+    heat_rate_reference_wpm2: float = describe(
+        600_000.0, "stagnation heat flux of the constant-heat-rate quadratic [W/m^2]")
+    heat_rate_end_speed_mps: float = describe(
+        5000.0, "third point of the heat-rate quadratic, first heat-rate/constant-drag junction V2 [m/s]")
+    constant_drag_end_speed_mps: float = describe(
+        2000.0, "V3: end of constant drag, start of the transition phase [m/s]")
+    constant_drag_search_step_mps: float = describe(
+        100.0, "speed step of the narrowest-corridor search for the constant drag D0 [m/s]")
+    upper_limit_margin_mps2: float = describe(
+        2.0, "margin of every profile bound (C1, D0, c) below the corridor's upper limit [m/s^2]")
+    heat_rate_ceiling_margin_mps2: float = describe(
+        1.0, "margin of the C1 bound above the equilibrium-glide ceiling [m/s^2]")
+    constant_drag_ceiling_margin_mps2: float = describe(
+        3.0, "margin of the D0 bound above the equilibrium-glide ceiling [m/s^2]")
+    transition_slope_min: float = describe(1.0e-9, "lower bound of the transition slope c [1/m]")
+    transition_slope_max: float = describe(2.0e-5, "upper bound of the transition slope c [1/m]")
+    range_error_gain: float = describe(1.0, "fraction of the range error corrected per step [-], in (0, 1]")
+    heat_rate_switch_margin_mps: float = describe(
+        300.0, "the constant-drag phase starts at V2 + this speed [m/s]")
+    heat_rate_c1_step_max_mps2: float = describe(0.4, "largest change of C1 per step in the heat-rate phase [m/s^2]")
+    constant_drag_recentre_step_mps2: float = describe(
+        0.05, "in the heat-rate phase, D0 returns toward its initial mid-corridor value by at most this per step [m/s^2]")
+    constant_drag_step_max_mps2: float = describe(
+        0.005, "largest change of D0 per step in the constant-drag phase [m/s^2]")
+    transition_slope_step_max: float = describe(
+        2.0e-8, "largest change of the transition slope c per step [1/m]")
+    lateral_deadband_high_speed_deg: float = describe(
+        10.0, "heading-error deadband of the bank reversals at the high-speed point [deg]")
+    lateral_deadband_high_speed_mps: float = describe(
+        4000.0, "speed of the high-speed deadband point (deadband held above it) [m/s]")
+    lateral_deadband_low_speed_deg: float = describe(
+        4.0, "heading-error deadband of the bank reversals at the low-speed point [deg]")
+    lateral_deadband_low_speed_mps: float = describe(
+        1000.0, "speed of the low-speed deadband point (deadband held below it) [m/s]")
+    lateral_reversal_min_speed_mps: float = describe(600.0, "no bank reversal below this speed [m/s]")
 
     def __post_init__(self):
         for f in fields(self):

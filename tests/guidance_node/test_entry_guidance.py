@@ -3,6 +3,7 @@ import math
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 from guidance_node.entry_guidance import EntryGuidance, GuidanceTarget, Phase, build_guidance_model
@@ -59,7 +60,18 @@ def test_phase_sequence_by_speed(model):
     out = g.update(nav(g.profile.heat_rate_end_speed_mps + 310.0, 55e3, 8000.0, drag=15.0))
     assert out.phase == Phase.HEAT_RATE
     # The switch uses the junction V2 of the profile in force at the step (latest correction).
-    out = g.update(nav(out.profile.heat_rate_end_speed_mps + 290.0, 55e3, 8000.0, drag=15.0))
+    speed = out.profile.heat_rate_end_speed_mps + 290.0
+    out = g.update(nav(speed, 55e3, 8000.0, drag=15.0))
+    assert out.phase == Phase.CONSTANT_DRAG
+    # Above V2 the constant-drag phase still flies the quadratic (continuous reference); the
+    # corrected D0 moved V2 with it: Q(V2) = D0 (root of C3 v^2 + C2 v + C1 - D0 by numpy).
+    pr = out.profile
+    assert speed > pr.heat_rate_end_speed_mps
+    assert out.drag_reference_mps2 == pytest.approx(pr.c1 + pr.c2 * speed / 1e3 + pr.c3 * (speed / 1e3) ** 2)
+    roots = [1e3 * r.real for r in np.roots([pr.c3, pr.c2, pr.c1 - pr.constant_drag_mps2]) if abs(r.imag) < 1e-12]
+    assert min(abs(r - pr.heat_rate_end_speed_mps) for r in roots) < 1e-6
+    # Below V2 the reference is D0.
+    out = g.update(nav(pr.heat_rate_end_speed_mps - 50.0, 55e3, 8000.0, drag=15.0))
     assert out.phase == Phase.CONSTANT_DRAG and out.drag_reference_mps2 == out.profile.constant_drag_mps2
     out = g.update(nav(1990.0, 40e3, 8000.0, drag=20.0))
     assert out.phase == Phase.TRANSITION
@@ -68,6 +80,48 @@ def test_phase_sequence_by_speed(model):
     assert out.drag_reference_mps2 == pytest.approx(t.drag_mps2 + out.profile.transition_slope * (e - t.energy_jpkg))
     # Latched: a higher speed does not bring a phase back.
     assert g.update(nav(2500.0, 40e3, 8000.0)).phase == Phase.TRANSITION
+
+
+def test_no_reference_step_at_the_heat_rate_to_constant_drag_switch(model):
+    """The reference is continuous across the HR -> CD switch at V2 + 300 m/s: between the last
+    heat-rate step and the first constant-drag step it changes by the quadratic's own change over
+    the speed step (Q(V_k) - Q(V_k-1)), not by the jump to D0 (3.6 m/s^2 on the IXV) of the thesis' switch."""
+    g = EntryGuidance(GuidanceParameters(), model, TARGET)
+    g.update(nav(7434.85, 120e3, 1.0))
+    g.update(nav(7300.0, 78e3, 600.0))
+    v = g.profile.heat_rate_end_speed_mps + 305.0
+    last_hr = g.update(nav(v, 55e3, 8000.0, drag=15.0))
+    v_next = last_hr.profile.heat_rate_end_speed_mps + 290.0  # the switch uses the profile in force
+    first_cd = g.update(nav(v_next, 55e3, 8000.0, drag=15.0))
+    assert (last_hr.phase, first_cd.phase) == (Phase.HEAT_RATE, Phase.CONSTANT_DRAG)
+    pr = first_cd.profile
+    assert pr.c1 == last_hr.profile.c1 and v_next > pr.heat_rate_end_speed_mps  # CD corrects D0, not C1
+
+    def quad(x):
+        return pr.c1 + pr.c2 * x / 1e3 + pr.c3 * (x / 1e3) ** 2
+    assert last_hr.drag_reference_mps2 == pytest.approx(quad(v), abs=1e-12)
+    assert first_cd.drag_reference_mps2 - last_hr.drag_reference_mps2 == pytest.approx(quad(v_next) - quad(v), abs=1e-9)
+    assert first_cd.profile.constant_drag_mps2 - first_cd.drag_reference_mps2 > 1.0  # D0 itself is far above
+
+
+def test_c1_bound_is_continuous_in_speed_and_matches_a_dense_evaluation(model):
+    """The C1 lower bound (quadratic >= ceiling + margin on [V2, V], thesis Fig. 48) against a dense
+    independent evaluation (2001 points, corridor interpolated), also between corridor grid points; and
+    a 1 m/s speed change moves it by a small amount (the grid-only bound stepped by ~0.05 m/s^2)."""
+    p = GuidanceParameters()
+    g = EntryGuidance(p, model, TARGET)
+    g.update(nav(7434.85, 120e3, 1.0))
+    pr = g.profile
+    c = model.corridor
+    for speed in (6003.0, 6007.0, 5804.5):
+        vs = np.linspace(pr.heat_rate_end_speed_mps, speed, 2001)
+        q = pr.c1 + pr.c2 * vs / 1e3 + pr.c3 * (vs / 1e3) ** 2
+        lower = np.interp(vs, c.velocity_mps, c.ceiling_drag_mps2) + p.heat_rate_ceiling_margin_mps2
+        c1_min, _ = g._c1_bounds(pr, speed)
+        assert c1_min == pytest.approx(pr.c1 - float(np.min(q - lower)), abs=1e-3)
+    a, _ = g._c1_bounds(pr, 6004.0)
+    b, _ = g._c1_bounds(pr, 6003.0)
+    assert abs(a - b) < 0.01
 
 
 def test_range_to_go_is_the_great_circle_to_the_target(model):

@@ -62,6 +62,23 @@ def test_scenario_meets_the_specification(repo, vehicle, name):
     assert sorted(set(phases), key=phases.index) == ["pre_entry", "heat_rate", "constant_drag", "transition"]
 
 
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_control_quality(repo, vehicle, name):
+    """Tracking quality of the shipped set (scripts/gnc_quality.py): no reference step above 1 m/s^2 between
+    consecutive closed-loop steps (the HR -> CD switch used to jump by 3.3-4.9 m/s^2), and in the constant-drag
+    and transition phases together at most half the steps with the bank command saturated at 0 or 90 deg
+    (with gain_multiplier 0.35 about 90 % were: a 0-90 deg limit cycle)."""
+    _, result, _ = _fly(repo, name, vehicle)
+    closed = [(g, c) for g, c in zip(result.guidance, result.commands) if g.phase != "pre_entry"]
+    steps = [abs(b[0].drag_reference_mps2 - a[0].drag_reference_mps2) for a, b in zip(closed, closed[1:])]
+    assert max(steps) < 1.0
+    late = [c for g, c in closed if g.phase in ("constant_drag", "transition")]
+    tol = math.radians(0.01)
+    saturated = [c for c in late if abs(c.bank_unlimited_rad) <= tol
+                 or abs(c.bank_unlimited_rad) >= CP.bank_max_rad - tol]
+    assert len(saturated) <= 0.5 * len(late), (len(saturated), len(late))
+
+
 def test_ixv_footprint_covers_the_thesis_band(repo, vehicle):
     """Thesis Tables 24-25 (4631-7634 km): the steep flight reaches <= 4600 km and the shallow >= 7700 km,
     both ending at the Mach trigger; the steep flight, the one at the upper limit, exceeds no corridor limit."""

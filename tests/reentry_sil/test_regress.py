@@ -26,23 +26,29 @@ def golden(repo) -> Path:
     return repo / GOLDEN_DIR
 
 
-def test_golden_bag_regresses_exactly_against_the_current_code(golden):
+@pytest.fixture(scope="module")
+def steps(golden) -> int:
+    """Steps of the golden flight: its /clock count (checked against floor(T) + 2 below)."""
+    return sum(1 for _ in read_messages(golden, ["/clock"], raw=True))
+
+
+def test_golden_bag_regresses_exactly_against_the_current_code(golden, steps):
     """THE regression gate of the flight software: navigation, guidance and control, re-run on the
     golden bag's recorded inputs with its recorded parameters, publish exactly (bit for bit) the
-    recorded outputs: 8 topics x 1217 steps. Any change of their behaviour fails here; if the change
+    recorded outputs: 8 topics x every step. Any change of their behaviour fails here; if the change
     is meant, refresh the bag with ``scripts/refresh_golden_bag.py`` in the same commit and say why
     (docs/logging.md, "The golden bag")."""
     result = regress_bag(golden)
     assert result.first is None, result.first.describe()
     assert result.ok and result.differing == 0
-    assert result.steps == 1217
-    assert result.per_topic == {t: [1217, 0] for t in OUTPUTS}
-    assert result.compared == 8 * 1217
+    assert result.steps == steps
+    assert result.per_topic == {t: [steps, 0] for t in OUTPUTS}
+    assert result.compared == 8 * steps
 
 
 def test_golden_bag_holds_the_flight_software_traffic_and_how_it_was_made(golden):
     """The golden bag is complete, small (< 1 MB), holds ``/clock`` and every input and output of
-    the three regressed nodes (11 topics, floor(T) + 2 messages each, T = 1215.57 s), and carries
+    the three regressed nodes (11 topics, floor(T) + 2 messages each, T the stop time), and carries
     the scenario and parameter files as attachments with the scenario path relative to the
     repository (no machine's folder in it)."""
     info = bag_info(golden)
@@ -58,7 +64,7 @@ def test_golden_bag_holds_the_flight_software_traffic_and_how_it_was_made(golden
     assert b"/work/" not in atts["parameters.yaml"] and b"/tmp/" not in atts["parameters.yaml"]
 
 
-def test_regress_fails_naming_the_first_divergence_when_the_bank_rate_limit_changes(reentry_sil_exe, golden):
+def test_regress_fails_naming_the_first_divergence_when_the_bank_rate_limit_changes(reentry_sil_exe, golden, steps):
     """``regress --set control_node.bank_rate_limit_deg_s=10`` (recorded: 12 deg/s) exits 1 with one
     line naming the first divergence: /control/bank_command, its time, field vector.x, the recorded
     and the new value, and the count of differing messages (control's only: navigation and
@@ -71,8 +77,8 @@ def test_regress_fails_naming_the_first_divergence_when_the_bank_rate_limit_chan
     lines = res.stdout.strip().splitlines()
     assert len(lines) == 1 and "Traceback" not in res.stderr
     m = re.fullmatch(r"regress: FAIL: first divergence: /control/bank_command at t = ([0-9.]+) s, field vector\.x: "
-                     r"recorded (\S+), new (\S+); (\d+) of 9736 output messages differ "
-                     r"\(/control/bank_command (\d+)/1217; compared exactly\)", lines[0])
+                     rf"recorded (\S+), new (\S+); (\d+) of {8 * steps} output messages differ "
+                     rf"\(/control/bank_command (\d+)/{steps}; compared exactly\)", lines[0])
     assert m, lines[0]
     t_s, recorded, new, count, control_count = float(m[1]), float(m[2]), float(m[3]), int(m[4]), int(m[5])
     assert count == control_count > 0

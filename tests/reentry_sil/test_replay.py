@@ -63,9 +63,15 @@ def golden(repo) -> Path:
     return repo / GOLDEN_DIR
 
 
-def test_replay_in_process_publishes_every_message_in_time_order_with_clock(golden, context):
+@pytest.fixture(scope="module")
+def steps(golden) -> int:
+    """Steps of the golden flight: one /clock each (tests/reentry_sil/test_regress.py checks floor(T) + 2)."""
+    return sum(1 for _ in read_messages(golden, ["/clock"], raw=True))
+
+
+def test_replay_in_process_publishes_every_message_in_time_order_with_clock(golden, context, steps):
     """At rate 0 over the in-process bus, a subscriber node spun after every publish receives all
-    13 387 messages of the golden bag, byte-identical and in exactly the documented order: log
+    messages of the golden bag (11 topics x every step), byte-identical and in exactly the documented order: log
     time, and within one log time /clock first, then the others in recorded order; so the stamps
     never decrease and the /clock of each step comes before every other message of it."""
     bag = [(m.topic, m.log_time_ns, bytes(m.msg)) for m in read_messages(golden, raw=True)]
@@ -74,7 +80,7 @@ def test_replay_in_process_publishes_every_message_in_time_order_with_clock(gold
     listener = Listener(context, sorted({t for t, _, _ in expected}))
     res = replay_bag(golden, rate=0.0, context=context, between=listener.spin)
     got = [(t, s, d) for t, s, d, _ in listener.rows]
-    assert res.published == len(expected) == 13387 and res.clock_from_bag
+    assert res.published == len(expected) == 11 * steps and res.clock_from_bag
     assert got == expected
     stamps = [s for _, s, _ in got]
     assert stamps == sorted(stamps)
@@ -86,29 +92,30 @@ def test_replay_in_process_publishes_every_message_in_time_order_with_clock(gold
             assert s in seen_clock, (name, s)
 
 
-def test_replay_rate_paces_the_log_in_wall_time(golden, context):
-    """``rate=1000`` replays the 1215.57 s of /clock in 1.216 s of wall time: each /clock arrives at
+def test_replay_rate_paces_the_log_in_wall_time(golden, context, steps):
+    """``rate=1000`` replays the T seconds of /clock in T/1000 s of wall time: each /clock arrives at
     start + stamp / 1000, never early, and typically (median) within 5 ms; after a stall of this
     shared machine the replay catches up instead of shifting the rest of the log."""
     listener = Listener(context, ["/clock"])
     res = replay_bag(golden, rate=1000.0, topics=["/clock"], context=context, between=listener.spin)
-    assert res.published == 1217
+    assert res.published == steps
     t0 = listener.rows[0][3]
     late = sorted((wall - t0) - stamp / 1e9 / 1000.0 for _, stamp, _, wall in listener.rows)
     assert late[0] >= -1e-3
     assert late[len(late) // 2] < 5e-3
-    assert 1.2155 <= res.wall_time_s <= 1.7
+    duration_s = listener.rows[-1][1] / 1e9
+    assert duration_s / 1000.0 <= res.wall_time_s <= duration_s / 1000.0 + 0.5
 
 
-def test_replay_makes_clock_for_a_bag_without_one(golden, context, tmp_path):
+def test_replay_makes_clock_for_a_bag_without_one(golden, context, tmp_path, steps):
     """A bag of /guidance/drag alone (no /clock topic): replay publishes one rosgraph_msgs/Clock per
     log time, carrying that time, right before the messages of that time."""
     filter_bag(golden, tmp_path / "drag", ["/guidance/drag"])
     listener = Listener(context, ["/clock", "/guidance/drag"])
     res = replay_bag(tmp_path / "drag", rate=0.0, context=context, between=listener.spin)
-    assert not res.clock_from_bag and res.per_topic == {"/clock": 1217, "/guidance/drag": 1217}
+    assert not res.clock_from_bag and res.per_topic == {"/clock": steps, "/guidance/drag": steps}
     names = [n for n, *_ in listener.rows]
-    assert names == ["/clock", "/guidance/drag"] * 1217
+    assert names == ["/clock", "/guidance/drag"] * steps
     for (_, c, _, _), (_, d, _, _) in zip(listener.rows[::2], listener.rows[1::2], strict=True):
         assert c == d
 
@@ -147,11 +154,11 @@ def test_replay_across_processes_over_a_zenoh_router(reentry_sil_exe, golden, tm
         assert [r for r in rows if r[0] == name] == expected[name], name
 
 
-def test_replay_as_stand_in_plant_drives_the_flight_software_to_the_recorded_commands(golden, context, tmp_path):
+def test_replay_as_stand_in_plant_drives_the_flight_software_to_the_recorded_commands(golden, context, tmp_path, steps):
     """``replay --stand-in reentry_sim_node`` of the recorded truth (/clock, /sim/odometry,
     /sim/imu) drives fresh navigation, guidance and control nodes, chained as in a run (their
     start-up gates open because the replay node carries the plant's name and subscribes to
-    /control/bank_command): the 1217 bank commands they compute equal the recorded ones bit for
+    /control/bank_command): the bank commands they compute (one per step) equal the recorded ones bit for
     bit. (Without the stand-in the chain would never open its inputs: no plant subscribes.)"""
     from control_node.control_node import ControlNode
     from guidance_node.guidance_node import GuidanceNode
@@ -189,6 +196,6 @@ def test_replay_as_stand_in_plant_drives_the_flight_software_to_the_recorded_com
         for n in nodes:
             n.destroy_node()
         ctx.try_shutdown()
-    assert res.published == 3 * 1217
+    assert res.published == 3 * steps
     expected = [(m.log_time_ns, bytes(m.msg)) for m in read_messages(golden, ["/control/bank_command"], raw=True)]
     assert [(s, d) for _, s, d, _ in listener.rows] == expected

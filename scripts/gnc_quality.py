@@ -1,0 +1,167 @@
+#!/usr/bin/env python3
+"""Control-quality numbers per scenario (direct loop, the shipped parameter set unless overridden).
+
+Per scenario and per closed-loop phase (heat_rate, constant_drag, transition):
+
+* ``sat``: steps whose bank command before the rate limiter sits at 0 or 90 deg (PID output on
+  its saturation: bang-bang);
+* ``rl``: steps where the rate limiter cut the command;
+* mean and RMS of the drag error ``D_meas - D_ref`` [m/s^2];
+* the largest reference step between consecutive steps [m/s^2] (phase switches included);
+* the spec numbers (range error, miss, velocity, altitude, limits, bank rate).
+
+Usage::
+
+    scripts/gnc_quality.py [SCENARIO.yaml ...] [--set guidance.NAME=VALUE] [--set control.NAME=VALUE]
+
+Without scenarios, all of scenarios/ are flown. ``--set`` overrides a parameter of the shipped
+files (e.g. ``--set control.gain_multiplier=0.3``).
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+from control_node.parameters import load_control_parameters
+from guidance_node.parameters import load_guidance_parameters
+from reentry_common.earth import STANDARD_GRAVITY_MPS2
+from reentry_common.scenario import load_scenario
+from reentry_common.vehicle import load_vehicle
+from reentry_sil.closed_loop import fly_closed_loop, guidance_model_for
+from reentry_sil.planning import plan_pre_entry_bank
+from reentry_sil.report import build_report
+from reentry_sim_node.entry_plant import PlantSettings
+
+REPO = Path(__file__).resolve().parents[1]
+PHASES = ("heat_rate", "constant_drag", "transition")
+SAT_TOL_RAD = math.radians(0.01)
+
+
+def _value(text: str):
+    low = text.lower()
+    if low in ("true", "false"):
+        return low == "true"
+    try:
+        return int(text)
+    except ValueError:
+        pass
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def parameters(overrides: list[str] | None = None):
+    gp, cp = load_guidance_parameters(), load_control_parameters()
+    g, c = {}, {}
+    for item in overrides or []:
+        key, _, val = item.partition("=")
+        node, _, name = key.partition(".")
+        {"guidance": g, "control": c}[node][name] = _value(val)
+    return replace(gp, **g), replace(cp, **c)
+
+
+def quality(scenario_path: Path, gp, cp, vehicle=None) -> dict:
+    """Fly one scenario (sweep + closed loop) and return the quality and spec numbers."""
+    vehicle = vehicle or load_vehicle()
+    sc = load_scenario(scenario_path)
+    model = guidance_model_for(sc, vehicle)
+    plan = plan_pre_entry_bank(sc, vehicle, gp, cp, model=model)
+    r = fly_closed_loop(sc, vehicle, gp, cp, pre_entry_bank_rad=plan.bank_rad, model=model)
+    rep = build_report(sc, vehicle, PlantSettings(), r.points, r.stop_reason, {}, 0.0, cp.bank_rate_limit_deg_s)
+    t = rep["terminal"]
+    bank_max = cp.bank_max_rad
+    out = {"name": sc.name, "pre_entry_bank_deg": math.degrees(plan.bank_rad),
+           "handover_range_error_km": r.handover.range_error_m / 1e3 if r.handover else math.nan,
+           "errors": t["errors"], "meets_spec": t["meets_spec"], "limits_exceeded": t["limits_exceeded"],
+           "bank_rate_deg_s": t["peaks"]["bank_rate_deg_s"], "phases": {}}
+    for ph in PHASES:
+        idx = [i for i, g in enumerate(r.guidance) if g.phase == ph]
+        sat = rl = 0
+        errs = []
+        for i in idx:
+            cmd = r.commands[i]
+            m = abs(cmd.bank_unlimited_rad)
+            if m <= SAT_TOL_RAD or m >= bank_max - SAT_TOL_RAD:
+                sat += 1
+            if abs(cmd.bank_rad - cmd.bank_unlimited_rad) > 1e-9:
+                rl += 1
+            errs.append(cmd.drag_error_g * STANDARD_GRAVITY_MPS2)
+        n = len(idx)
+        out["phases"][ph] = {"steps": n, "sat": sat, "rl": rl,
+                             "mean": sum(errs) / n if n else math.nan,
+                             "rms": math.sqrt(sum(e * e for e in errs) / n) if n else math.nan}
+    # Largest reference step between consecutive closed-loop steps, per phase (a switch counts in the
+    # phase it enters); the first closed-loop step has no predecessor.
+    for i in range(1, len(r.guidance)):
+        g, prev = r.guidance[i], r.guidance[i - 1]
+        if prev.phase == "pre_entry":
+            continue
+        ph = out["phases"][g.phase]
+        step = abs(g.drag_reference_mps2 - prev.drag_reference_mps2)
+        if step > ph.get("max_ref_step", 0.0):
+            ph["max_ref_step"], ph["max_ref_step_at"] = step, r.points[i].time_s
+    for ph in PHASES:
+        out["phases"][ph].setdefault("max_ref_step", 0.0)
+        out["phases"][ph].setdefault("max_ref_step_at", math.nan)
+    prof = r.guidance_object.profile
+    out["final_d0"] = prof.constant_drag_mps2
+    return out
+
+
+def format_row(q: dict) -> str:
+    e = q["errors"]
+    cells = [q["name"], f"{q['pre_entry_bank_deg']:.0f}", f"{q['handover_range_error_km']:+.0f}"]
+    for ph in PHASES:
+        p = q["phases"][ph]
+        cells.append(f"{p['sat']}/{p['rl']}/{p['steps']}")
+        cells.append(f"{p['mean']:+.2f}/{p['rms']:.2f}")
+        cells.append(f"{p['max_ref_step']:.2f}")
+    cells += [f"{e['range_km']:+.2f}",
+              f"{e['miss_distance_km']:.2f}", f"{e['velocity_pct']:+.2f}", f"{e['altitude_pct']:+.2f}",
+              f"{q['bank_rate_deg_s']:.1f}", "met" if q["meets_spec"] else "NOT met"]
+    return "| " + " | ".join(cells) + " |"
+
+
+HEADER = ("| Scenario | PE bank (deg) | ΔR at handover (km) "
+          "| HR sat/rl/steps | HR ΔD mean/RMS (m/s²) | HR max ref step (m/s²) "
+          "| CD sat/rl/steps | CD ΔD mean/RMS | CD max ref step "
+          "| TR sat/rl/steps | TR ΔD mean/RMS | TR max ref step "
+          "| Range (km) | Miss (km) | Vel (%) | Alt (%) | Bank rate (deg/s) | Spec |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("scenarios", nargs="*", type=Path)
+    ap.add_argument("--set", action="append", default=[], metavar="NODE.NAME=VALUE")
+    args = ap.parse_args(argv)
+    gp, cp = parameters(args.set)
+    paths = args.scenarios or sorted((REPO / "scenarios").glob("*.yaml"))
+    vehicle = load_vehicle()
+    print(HEADER)
+    totals = {ph: [0, 0, 0] for ph in PHASES}
+    worst = {ph: [0.0, 0.0] for ph in PHASES}  # largest |mean| and RMS drag error
+    all_met = True
+    for path in paths:
+        q = quality(path, gp, cp, vehicle)
+        all_met &= bool(q["meets_spec"])
+        for ph in PHASES:
+            p = q["phases"][ph]
+            totals[ph][0] += p["sat"]
+            totals[ph][1] += p["rl"]
+            totals[ph][2] += p["steps"]
+            worst[ph][0] = max(worst[ph][0], abs(p["mean"]))
+            worst[ph][1] = max(worst[ph][1], p["rms"])
+        print(format_row(q), flush=True)
+    print("\nTotals sat/rl/steps: " + ", ".join(f"{ph} {a}/{b}/{c}" for ph, (a, b, c) in totals.items())
+          + f"; spec {'met on all' if all_met else 'NOT met on all'}")
+    print("Worst |mean| / RMS drag error (m/s^2): " + ", ".join(f"{ph} {a:.2f}/{b:.2f}" for ph, (a, b) in worst.items()))
+    return 0 if all_met else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
