@@ -21,5 +21,7 @@ setup(
     maintainer_email='reentry-sil@users.noreply.github.com',
     description='Entry control of the re-entry SIL: PID on drag acceleration with bank rate limiter.',
     license='Apache-2.0',
-    entry_points={'console_scripts': []},
+    entry_points={'console_scripts': [
+        'control_node = control_node.control_node:main',
+    ]},
 )

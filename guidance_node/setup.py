@@ -21,5 +21,7 @@ setup(
     maintainer_email='reentry-sil@users.noreply.github.com',
     description='Entry guidance of the re-entry SIL: drag-velocity reference profile, range prediction and correction, lateral reversals.',
     license='Apache-2.0',
-    entry_points={'console_scripts': []},
+    entry_points={'console_scripts': [
+        'guidance_node = guidance_node.guidance_node:main',
+    ]},
 )

@@ -21,5 +21,7 @@ setup(
     maintainer_email='reentry-sil@users.noreply.github.com',
     description='Navigation of the re-entry SIL: pass-through of the plant state (room for sensor models).',
     license='Apache-2.0',
-    entry_points={'console_scripts': []},
+    entry_points={'console_scripts': [
+        'navigation_node = navigation_node.navigation_node:main',
+    ]},
 )

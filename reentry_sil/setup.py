@@ -21,5 +21,8 @@ setup(
     maintainer_email='reentry-sil@users.noreply.github.com',
     description='Command line and tooling of the re-entry SIL: runs, reports, logs.',
     license='Apache-2.0',
-    entry_points={'console_scripts': ['reentry-sil = reentry_sil.cli:main']},
+    entry_points={'console_scripts': [
+        'reentry-sil = reentry_sil.cli:main',
+        'reentry_recorder = reentry_sil.recorder_node:main',
+    ]},
 )

@@ -21,5 +21,7 @@ setup(
     maintainer_email='reentry-sil@users.noreply.github.com',
     description='Truth plant of the re-entry SIL: 3-DoF point-mass entry dynamics in ECI with RK4.',
     license='Apache-2.0',
-    entry_points={'console_scripts': []},
+    entry_points={'console_scripts': [
+        'reentry_sim_node = reentry_sim_node.sim_node:main',
+    ]},
 )

@@ -30,7 +30,7 @@ class NavigationParameters:
     velocity_noise_mps: float = describe(0.0, "1-sigma white noise on each body velocity component [m/s]")
     specific_force_noise_mps2: float = describe(0.0, "1-sigma white noise on each specific-force component [m/s^2]")
     specific_force_bias_mps2: list = describe([0.0, 0.0, 0.0], "constant accelerometer bias in base_link [m/s^2]")
-    noise_seed: int = describe(0, "seed of the noise generator (a run is reproducible)")
+    noise_seed: int = describe(0, "seed of the noise generator [-] (a run is reproducible)")
 
     def __post_init__(self):
         for name in ("position_noise_m", "velocity_noise_mps", "specific_force_noise_mps2"):

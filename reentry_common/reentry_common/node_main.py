@@ -5,6 +5,7 @@ import signal
 import sys
 
 from .config import ConfigError
+from .node_parameters import parameter_type_errors
 from .ros import executors, rclpy
 
 __all__ = ["run_node"]
@@ -24,13 +25,16 @@ def run_node(node_class, args=None) -> int:
     signal.signal(signal.SIGTERM, _interrupt)
     rclpy.init(args=args)
     node = None
+    name = getattr(node_class, "NODE_NAME", node_class.__name__)
     try:
-        node = node_class()
+        try:
+            node = node_class()
+        except parameter_type_errors() as exc:  # e.g. -p scenario_file:=12 on a parameter the node declares itself
+            raise ConfigError(f"invalid parameter: {exc}") from None
         while rclpy.ok() and not getattr(node, "done", False):
             rclpy.spin_once(node, timeout_sec=0.1)
         return getattr(node, "exit_code", 0)
     except ConfigError as exc:
-        name = getattr(node_class, "NODE_NAME", node_class.__name__)
         message = str(exc).removeprefix(f"{name}: ")
         print(f"{name}: error: {message}", file=sys.stderr)
         return 2

@@ -14,7 +14,7 @@ import time
 from pathlib import Path
 
 from reentry_common.config import ConfigError
-from reentry_common.ros import Node, ParameterDescriptor, message_type
+from reentry_common.ros import Node, ParameterDescriptor, message_type, qos
 from reentry_common.topics import TOPICS
 
 from .bag import BagWriter, QosProfile
@@ -23,6 +23,9 @@ __all__ = ["RECORDER", "RecorderNode", "PublishTap", "cdr_stamp_ns", "main"]
 
 RECORDER = "reentry_recorder"
 _TIME = struct.Struct("<iI")
+# The recorder queues what it has not written yet instead of dropping it: with the contract's KEEP_LAST(10)
+# a recorder process that fell behind on a busy machine lost whole steps (tests/reentry_sil/test_node_layer.py).
+_RECORD_QOS = qos.QoSProfile(history=qos.HistoryPolicy.KEEP_ALL, depth=1000)
 
 
 def cdr_stamp_ns(cdr: bytes) -> int:
@@ -90,7 +93,7 @@ class RecorderNode(Node):
         for t in TOPICS:
             self.writer.add_topic(t.name, t.type, QosProfile(depth=t.depth))
             self.create_subscription(message_type(t.type), t.name,
-                                     lambda data, name=t.name: self._record(name, data), t.depth, raw=True)
+                                     lambda data, name=t.name: self._record(name, data), _RECORD_QOS, raw=True)
 
         self.stop_requested_at: float | None = None
 

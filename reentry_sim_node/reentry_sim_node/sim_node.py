@@ -149,6 +149,10 @@ class ReentrySimNode(Node):
                 f"no bank command for t = {t:g} s within {self.params.command_timeout_s:g} s: "
                 f"holding the last command ({math.degrees(self._last_bank):.2f} deg)")
             self._advance(self._last_bank)
+        elif self.params.on_missing_command == "hold":
+            # The last step: its command would not be flown anyway; hold ends the flight as it stands.
+            self.get_logger().warning(f"no bank command for the last step (t = {t:g} s): ending the flight")
+            self._finish()
         else:
             self._fail(f"no bank command for t = {t:g} s within {self.params.command_timeout_s:g} s: "
                        "control_node did not answer (is it running, same ROS_DOMAIN_ID?)")

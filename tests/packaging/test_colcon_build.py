@@ -57,3 +57,57 @@ def test_ros2_run_finds_the_command_line(colcon_install):
 def test_vehicle_data_is_installed(colcon_install):
     found = list(colcon_install.glob("reentry_common/lib/python3*/site-packages/reentry_common/data/vehicles/ixv*"))
     assert {p.name for p in found} == {"ixv.yaml", "ixv_aero.csv"}
+
+
+# package -> its `ros2 run` executables (console_scripts installed to lib/<package>/)
+EXECUTABLES = {
+    "reentry_sim_node": ["reentry_sim_node"],
+    "navigation_node": ["navigation_node"],
+    "guidance_node": ["guidance_node"],
+    "control_node": ["control_node"],
+    "reentry_sil": ["reentry-sil", "reentry_recorder"],
+}
+
+
+def _install_env(colcon_install):
+    """The install tree first on PYTHONPATH, the in-process transport (no ROS/zenoh variables)."""
+    site = sorted(str(p) for p in colcon_install.glob("*/lib/python3*/site-packages"))
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("RMW_IMPLEMENTATION", "ROS_DOMAIN_ID", "ZENOH_CONFIG_OVERRIDE", "ZENOH_SESSION_CONFIG_URI")}
+    env["PYTHONPATH"] = os.pathsep.join(site)
+    return env
+
+
+@pytest.mark.parametrize("package,exe", [(p, e) for p, exes in EXECUTABLES.items() for e in exes])
+def test_ros2_run_executables_are_installed(colcon_install, package, exe):
+    """`ros2 run <package> <exe>` finds each node's console script in install/<package>/lib/<package>/."""
+    path = colcon_install / package / "lib" / package / exe
+    assert path.is_file() and os.access(path, os.X_OK), path
+
+
+@pytest.mark.parametrize("exe,message", [
+    ("reentry_sim_node", "reentry_sim_node: error: invalid parameter: scenario_file is required"),
+    ("reentry_recorder", "reentry_recorder: error: invalid parameter: bag_dir is required"),
+])
+def test_installed_node_without_parameters_prints_one_error_line(colcon_install, tmp_path, exe, message):
+    """The installed plant (and recorder), run from the install tree with no params file, exit 2 with one line."""
+    package = "reentry_sil" if exe == "reentry_recorder" else exe
+    res = subprocess.run([str(colcon_install / package / "lib" / package / exe)], capture_output=True, text=True,
+                         timeout=60, env=_install_env(colcon_install), cwd=tmp_path)
+    assert res.returncode == 2, res.stderr
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(message), res.stderr
+    assert "Traceback" not in res.stderr
+
+
+@pytest.mark.parametrize("package", ["reentry_sim_node", "navigation_node", "guidance_node", "control_node"])
+def test_default_parameter_files_are_installed(colcon_install, repo, package):
+    """share/<package>/config/<package>.yaml: the defaults the launch file hands to each node."""
+    installed = colcon_install / package / "share" / package / "config" / f"{package}.yaml"
+    assert installed.read_text() == (repo / package / "config" / f"{package}.yaml").read_text()
+
+
+def test_launch_file_is_installed(colcon_install, repo):
+    """`ros2 launch reentry_sil reentry_sil.launch.py` looks in share/reentry_sil/launch/."""
+    installed = colcon_install / "reentry_sil" / "share" / "reentry_sil" / "launch" / "reentry_sil.launch.py"
+    assert installed.read_text() == (repo / "reentry_sil" / "launch" / "reentry_sil.launch.py").read_text()
