@@ -136,7 +136,12 @@ def main(args=None) -> int:
         signal.signal(signal.SIGTERM, stop)
         print(f"{RECORDER}: recording to {node.get_parameter('bag_dir').value}", flush=True)
         while rclpy.ok() and not node.done:
-            rclpy.spin_once(node, timeout_sec=0.05)
+            # Latency does not matter here: let messages queue up (KEEP_ALL) and drain them in
+            # bursts, so the recorder is not woken once per message on a busy machine.
+            before = node.writer.message_count
+            rclpy.spin_once(node, timeout_sec=0.0)
+            if node.writer.message_count == before:
+                time.sleep(0.01)
         return 0
     except ConfigError as exc:
         import sys
