@@ -4,7 +4,6 @@ print the results table of docs/guidance_control.md as Markdown.
 
 Usage: scripts/results_table.py [SCENARIO.yaml ...]
 """
-import math
 import sys
 import tempfile
 from pathlib import Path

@@ -171,17 +171,6 @@ def _cmd_footprint(args) -> int:
     return 0
 
 
-def _progress_printer():
-    last = {"t": -1.0}
-
-    def show(sim_time_s: float):
-        if sim_time_s - last["t"] >= 100.0 or last["t"] < 0:
-            last["t"] = sim_time_s
-            print(f"  flying: t = {sim_time_s:6.0f} s", file=sys.stderr, flush=True)
-
-    return show
-
-
 def _cmd_run(args) -> int:
     from .mission import FlightFailed, fly_mission, open_loop_report
     from .report import format_terminal_table, write_report
@@ -195,9 +184,8 @@ def _cmd_run(args) -> int:
         if setup.plan is not None:
             print(f"pre-entry bank {setup.params['guidance_node']['pre_entry_bank_deg']:.1f} deg "
                   f"(sweep of {len(setup.plan.candidates)} banks); flying {args.mode} ...", file=sys.stderr)
-        progress = _progress_printer() if args.mode == "in-process" else None
-        try:
-            report = fly_mission(setup, args.out, args.mode, progress=progress,
+        try:  # the plant logs the flight's progress (in processes mode the launcher echoes it)
+            report = fly_mission(setup, args.out, args.mode, echo_plant_log=True,
                                  command=" ".join([PROG, *sys.argv[1:]]))
         except FlightFailed as exc:
             print(f"{PROG}: error: {exc}", file=sys.stderr)

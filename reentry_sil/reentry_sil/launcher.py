@@ -95,7 +95,7 @@ def _spawn(name: str, argv: list[str], env: dict, logs_dir: Path) -> _Child:
 def run_processes(parameters_file: Path, bag_dir: Path | None, *, run_info: dict | None = None,
                   attachments: dict | None = None, logs_dir: Path, domain_id: int | None = None,
                   router_port: int | None = None, timeout_s: float = 600.0,
-                  progress: Callable[[float], None] | None = None) -> NodeRunResult:
+                  progress: Callable[[float], None] | None = None, echo_plant_log: bool = False) -> NodeRunResult:
     """Fly a run with one process per node; record into ``bag_dir`` when given."""
     from rclpy_compat.router import node_environment, start_router
 
@@ -126,9 +126,12 @@ def run_processes(parameters_file: Path, bag_dir: Path | None, *, run_info: dict
             for name, module in NODE_MODULES.items():
                 children.append(_spawn(name, [sys.executable, "-m", module, *node_args], env, logs_dir))
             plant = children[-1]
+            echoed = 0
             deadline = time.monotonic() + timeout_s
             while True:
                 rc = plant.popen.poll()
+                if echo_plant_log:
+                    echoed = _echo_new_lines(plant.log_path, echoed)
                 if rc is not None:
                     break
                 for c in children[:-1]:
@@ -168,15 +171,12 @@ def _latency_from_log(path: Path) -> tuple[float, float]:
     return float(found[-1][0]) / 1e3, float(found[-1][1]) / 1e3
 
 
-def _wait_for_line(child: _Child, text: str, timeout_s: float) -> bool:
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        if child.popen.poll() is not None:
-            return False
-        try:
-            if text in child.log_path.read_text(errors="replace"):
-                return True
-        except OSError:
-            pass
-        time.sleep(0.02)
-    return False
+def _echo_new_lines(path: Path, done: int) -> int:
+    """Print to stderr the lines of a log beyond the first ``done``; return the new count."""
+    try:
+        lines = path.read_text(errors="replace").splitlines()
+    except OSError:
+        return done
+    for line in lines[done:]:
+        print(line, file=sys.stderr, flush=True)
+    return len(lines)

@@ -121,7 +121,8 @@ def _guidance_extra(setup: MissionSetup, trajectory) -> dict:
 
 
 def fly_mission(setup: MissionSetup, out_dir: Path, mode: str = "in-process",
-                progress: Callable[[float], None] | None = None, command: str = "") -> dict:
+                progress: Callable[[float], None] | None = None, command: str = "",
+                echo_plant_log: bool = False) -> dict:
     """Fly a prepared mission; write the parameter file and the bag into ``out_dir``; return the report."""
     if mode not in MODES:
         raise ConfigError(f"--mode must be one of {', '.join(MODES)}, got '{mode}'")
@@ -160,7 +161,7 @@ def fly_mission(setup: MissionSetup, out_dir: Path, mode: str = "in-process",
             from .launcher import run_processes
 
             result = run_processes(params_file, bag_dir, run_info=run_info, attachments=attachments,
-                                   logs_dir=out_dir / "logs", progress=progress)
+                                   logs_dir=out_dir / "logs", progress=progress, echo_plant_log=echo_plant_log)
         if result.exit_code != 0:
             raise FlightFailed(f"{result.failure or 'the flight failed'}; what was recorded is in {bag_dir}")
         trajectory = load_trajectory(bag_dir)

@@ -18,4 +18,4 @@ reentry_sim_node:
     radiative_heating: false       # add the Tauber-Sutton radiative heat flux
     corridor_warn_margin: 0.1      # corridor WARN below this fraction of a limit left
     recorder_node: ""              # a recorder that must hear every topic before step 0 (empty: none)
-    recorder_node: ""              # a recorder that must hear every topic before the first step
+    progress_interval_s: 100.0     # log the flight every this many seconds of sim time (0: never)

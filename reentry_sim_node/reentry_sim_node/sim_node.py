@@ -53,6 +53,8 @@ class SimNodeParameters:
         0.1, "corridor WARN when less than this fraction of a limit is left [-], in [0, 1)")
     recorder_node: str = describe(
         "", "a recorder node that must subscribe to every contract topic before the first step (empty: none)")
+    progress_interval_s: float = describe(
+        100.0, "log altitude, speed and Mach every this many seconds of sim time [s] (0: never)")
 
     def __post_init__(self):
         if not self.scenario_file:
@@ -67,6 +69,8 @@ class SimNodeParameters:
             raise ValueError(f"real_time_factor must be >= 0, got {self.real_time_factor!r}")
         if self.on_missing_command not in ("abort", "hold"):
             raise ValueError(f"on_missing_command must be 'abort' or 'hold', got {self.on_missing_command!r}")
+        if not (math.isfinite(self.progress_interval_s) and self.progress_interval_s >= 0.0):
+            raise ValueError(f"progress_interval_s must be >= 0, got {self.progress_interval_s!r}")
         if not 0.0 <= self.corridor_warn_margin < 1.0:
             raise ValueError(f"corridor_warn_margin must be in [0, 1), got {self.corridor_warn_margin!r}")
 
@@ -201,6 +205,11 @@ class ReentrySimNode(Node):
         out = truth_outputs(self.plant.dynamics, self.plant.time_s, self.plant.state, self.plant.bank_rad)
         fp = out.flight
         types, pub = self._types, self._pub
+        every = self.params.progress_interval_s
+        if every > 0.0 and self.plant.stop_reason == StopReason.RUNNING and self.plant.step_index % max(
+                1, round(every / self.params.gnc_step_s)) == 0:
+            self.get_logger().info(f"t = {fp.time_s:6.0f} s: altitude {fp.altitude_m / 1e3:6.1f} km, "
+                                   f"speed {fp.speed_mps:6.0f} m/s, Mach {fp.mach:5.2f}")
 
         # The navigation's inputs first, so the chain starts while the rest goes out.
         pub["/sim/odometry"].publish(
