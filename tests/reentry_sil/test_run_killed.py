@@ -48,7 +48,7 @@ def _state(bag):
 
 def test_run_killed_mid_flight_leaves_a_bag_every_reader_opens_up_to_the_last_chunk(reentry_sil_exe, repo, tmp_path):
     """SIGKILL to an in-process ``reentry-sil run`` of the IXV case 0.4 s after it starts flying
-    (progress line ``flying: t = 0 s``). Then: ``reentry-sil info`` exits 0, says INCOMPLETE and
+    (the plant's log line ``the flight software is up ...: flying``). Then: ``reentry-sil info`` exits 0, says INCOMPLETE and
     counts N messages, N > 17 * 10 (more than the first 10 s chunk); our reader and the ``mcap``
     stream reader (CRCs validated) read the same N, made of whole chunks: every contract topic
     holds the same stamps 0, 1, ..., k s (a prefix of the flight, no torn step); the seeking ``mcap``
@@ -59,7 +59,7 @@ def test_run_killed_mid_flight_leaves_a_bag_every_reader_opens_up_to_the_last_ch
     proc = subprocess.Popen([reentry_sil_exe, "run", "--scenario", str(repo / "scenarios/ixv_nominal.yaml"),
                              "--out", str(out)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     try:
-        _wait_for_line(proc, "flying: t =", timeout=60)
+        _wait_for_line(proc, "the flight software is up", timeout=60)
         time.sleep(0.4)
         assert proc.poll() is None, "the run ended before it could be killed"
         proc.send_signal(signal.SIGKILL)
