@@ -11,7 +11,7 @@ import math
 from dataclasses import dataclass, fields
 from pathlib import Path
 
-from reentry_common.config import ConfigError, Section, load_yaml_mapping
+from reentry_common.config import ConfigError, ros_parameter_sections
 from reentry_common.node_parameters import describe
 
 __all__ = ["ControlParameters", "load_control_parameters", "default_control_parameters_path", "NODE_NAME"]
@@ -105,11 +105,7 @@ def default_control_parameters_path() -> Path:
 def load_control_parameters(path: str | Path | None = None) -> ControlParameters:
     """Read and validate a ROS-layout parameter file; every key is required, unknown keys refused."""
     p = Path(path) if path is not None else default_control_parameters_path()
-    top = Section(load_yaml_mapping(p, "control parameter"), str(p))
-    top.check_keys(required=[NODE_NAME])
-    node = top.section(NODE_NAME)
-    node.check_keys(required=["ros__parameters"])
-    sec = node.section("ros__parameters")
+    sec = ros_parameter_sections(p, "control parameter", nodes=[NODE_NAME])[NODE_NAME]
     names = [f.name for f in fields(ControlParameters)]
     sec.check_keys(required=names)
     values = {"gain_schedule": sec.string("gain_schedule", choices=["table18", "constant"])}

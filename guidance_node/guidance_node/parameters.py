@@ -11,7 +11,7 @@ import math
 from dataclasses import dataclass, fields
 from pathlib import Path
 
-from reentry_common.config import ConfigError, Section, load_yaml_mapping
+from reentry_common.config import ConfigError, ros_parameter_sections
 from reentry_common.node_parameters import describe
 
 __all__ = ["GuidanceParameters", "load_guidance_parameters", "default_guidance_parameters_path", "NODE_NAME"]
@@ -156,11 +156,7 @@ def default_guidance_parameters_path() -> Path:
 def load_guidance_parameters(path: str | Path | None = None) -> GuidanceParameters:
     """Read and validate a ROS-layout parameter file; every key is required, unknown keys refused."""
     p = Path(path) if path is not None else default_guidance_parameters_path()
-    top = Section(load_yaml_mapping(p, "guidance parameter"), str(p))
-    top.check_keys(required=[NODE_NAME])
-    node = top.section(NODE_NAME)
-    node.check_keys(required=["ros__parameters"])
-    sec = node.section("ros__parameters")
+    sec = ros_parameter_sections(p, "guidance parameter", nodes=[NODE_NAME])[NODE_NAME]
     names = [f.name for f in fields(GuidanceParameters)]
     sec.check_keys(required=names)
     values = {}

@@ -13,7 +13,7 @@ from typing import Any, Iterable
 
 import yaml
 
-__all__ = ["ConfigError", "Section", "load_yaml_mapping"]
+__all__ = ["ConfigError", "Section", "load_yaml_mapping", "ros_parameter_sections"]
 
 
 class ConfigError(ValueError):
@@ -142,3 +142,17 @@ def _closest(key: str, allowed: Iterable[str]) -> str | None:
 
     matches = difflib.get_close_matches(key, list(allowed), n=1, cutoff=0.6)
     return matches[0] if matches else None
+
+
+def ros_parameter_sections(path: str | Path, what: str, nodes: Iterable[str] | None = None) -> dict[str, "Section"]:
+    """The ``ros__parameters`` section of every node of a ROS-layout parameter file
+    (``node_name: {ros__parameters: {...}}``); ``nodes``: the node names the file must hold, no others."""
+    top = Section(load_yaml_mapping(path, what), str(path))
+    if nodes is not None:
+        top.check_keys(required=list(nodes))
+    out = {}
+    for node in top.data:
+        sec = top.section(str(node))
+        sec.check_keys(required=["ros__parameters"])
+        out[str(node)] = sec.section("ros__parameters")
+    return out

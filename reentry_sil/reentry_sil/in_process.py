@@ -12,7 +12,6 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
 
 from control_node.control_node import ControlNode
 from guidance_node.guidance_node import GuidanceNode
@@ -34,8 +33,7 @@ class NodeRunResult:
 
 
 def run_in_process(parameters_file: Path, bag_dir: Path | None = None, *, run_info: dict | None = None,
-                   attachments: dict | None = None,
-                   progress: Callable[[float], None] | None = None) -> NodeRunResult:
+                   attachments: dict | None = None) -> NodeRunResult:
     """Fly a run with every node in this process; record it into ``bag_dir`` when given."""
     args = ["reentry-sil", "--ros-args", "--params-file", str(parameters_file)]
     if bag_dir is not None:
@@ -55,12 +53,8 @@ def run_in_process(parameters_file: Path, bag_dir: Path | None = None, *, run_in
         executor = executors.SingleThreadedExecutor()
         for node in nodes:
             executor.add_node(node)
-        reported = -1
         while not plant.done:
             executor.spin_once(timeout_sec=0.1)
-            if progress is not None and plant.steps_published // 50 != reported:
-                reported = plant.steps_published // 50
-                progress(plant.plant.time_s)
         lat = sorted(plant.command_latencies_s) or [float("nan")]
         return NodeRunResult(plant.exit_code, plant.failure, time.perf_counter() - t0,
                              (lat[len(lat) // 2], lat[(9 * len(lat)) // 10]))

@@ -19,7 +19,6 @@ import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
 
 import yaml
 
@@ -95,7 +94,7 @@ def _spawn(name: str, argv: list[str], env: dict, logs_dir: Path) -> _Child:
 def run_processes(parameters_file: Path, bag_dir: Path | None, *, run_info: dict | None = None,
                   attachments: dict | None = None, logs_dir: Path, domain_id: int | None = None,
                   router_port: int | None = None, timeout_s: float = 600.0,
-                  progress: Callable[[float], None] | None = None, echo_plant_log: bool = False) -> NodeRunResult:
+                  echo_plant_log: bool = False) -> NodeRunResult:
     """Fly a run with one process per node; record into ``bag_dir`` when given."""
     from rclpy_compat.router import node_environment, start_router
 
@@ -140,8 +139,6 @@ def run_processes(parameters_file: Path, bag_dir: Path | None, *, run_info: dict
                                                      f"{c.last_error_line()} (log: {c.log_path})")
                 if time.monotonic() > deadline:
                     return _failed(children, t0, f"the run did not finish within {timeout_s:g} s (logs: {logs_dir})")
-                if progress is not None:
-                    progress(time.perf_counter() - t0)
                 time.sleep(0.02)
             _stop(children, timeout_s=10.0)  # the recorder drains what is still arriving, then closes the bag
             failure = None if rc == 0 else f"{PLANT} exited with status {rc}: {plant.last_error_line()}"

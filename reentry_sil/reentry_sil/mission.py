@@ -20,7 +20,7 @@ import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 from reentry_common.config import ConfigError
 from reentry_common.scenario import Scenario, load_scenario
@@ -121,8 +121,7 @@ def _guidance_extra(setup: MissionSetup, trajectory) -> dict:
 
 
 def fly_mission(setup: MissionSetup, out_dir: Path, mode: str = "in-process",
-                progress: Callable[[float], None] | None = None, command: str = "",
-                echo_plant_log: bool = False) -> dict:
+                command: str = "", echo_plant_log: bool = False) -> dict:
     """Fly a prepared mission; write the parameter file and the bag into ``out_dir``; return the report."""
     if mode not in MODES:
         raise ConfigError(f"--mode must be one of {', '.join(MODES)}, got '{mode}'")
@@ -155,13 +154,12 @@ def fly_mission(setup: MissionSetup, out_dir: Path, mode: str = "in-process",
         if mode == "in-process":
             from .in_process import run_in_process
 
-            result = run_in_process(params_file, bag_dir, run_info=run_info, attachments=attachments,
-                                    progress=progress)
+            result = run_in_process(params_file, bag_dir, run_info=run_info, attachments=attachments)
         else:
             from .launcher import run_processes
 
             result = run_processes(params_file, bag_dir, run_info=run_info, attachments=attachments,
-                                   logs_dir=out_dir / "logs", progress=progress, echo_plant_log=echo_plant_log)
+                                   logs_dir=out_dir / "logs", echo_plant_log=echo_plant_log)
         if result.exit_code != 0:
             raise FlightFailed(f"{result.failure or 'the flight failed'}; what was recorded is in {bag_dir}")
         trajectory = load_trajectory(bag_dir)

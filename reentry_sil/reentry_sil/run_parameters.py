@@ -138,13 +138,7 @@ def write_parameters_file(params: dict[str, dict[str, Any]], path: Path) -> Path
 
 def read_parameters_file(path: Path) -> dict[str, dict[str, Any]]:
     """{node: {param: value}} of a ROS-layout parameter file (``node: {ros__parameters: {...}}``)."""
-    from reentry_common.config import Section, load_yaml_mapping
+    from reentry_common.config import ros_parameter_sections
 
-    top = Section(load_yaml_mapping(path, "parameter"), str(path))
-    out: dict[str, dict[str, Any]] = {}
-    for node in top.data:
-        sec = top.section(str(node))
-        sec.check_keys(required=["ros__parameters"])
-        values = sec.section("ros__parameters").data
-        out[str(node)] = {k: v for k, v in values.items() if k != "use_sim_time"}
-    return out
+    return {node: {k: v for k, v in sec.data.items() if k != "use_sim_time"}
+            for node, sec in ros_parameter_sections(path, "parameter").items()}
