@@ -30,6 +30,23 @@ def _best(fn, repeats):
     return min(results, key=lambda r: r[0])
 
 
+def _phases(plant_log: Path, launched: float, wall: float) -> tuple[float, float, float]:
+    """(start-up, flight, shutdown) seconds of a separate-process run, from the plant's log: launch to its
+    'flying' line, that line to 'flight ended', then to the end of the run."""
+    import re
+
+    stamps = {}
+    for line in plant_log.read_text(errors="replace").splitlines():
+        m = re.match(r"\[\w+\] \[([0-9.]+)\]", line)
+        if m and "flying" in line:
+            stamps["up"] = float(m.group(1))
+        elif m and "flight ended" in line:
+            stamps["end"] = float(m.group(1))
+    if len(stamps) < 2:
+        return (float("nan"),) * 3
+    return stamps["up"] - launched, stamps["end"] - stamps["up"], launched + wall - stamps["end"]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scenario", type=Path, default=REPO / "scenarios" / "ixv_nominal.yaml")
@@ -72,18 +89,23 @@ def main():
                   f"p90 {p90:.2f} ms")
         overhead = runs["in-process, recording"] / runs["in-process, no recorder"] - 1.0
         print(f"recording overhead (in-process): {100 * overhead:+.1f} %")
-        walls, lats = [], []
+        walls, lats, phases = [], [], []
         for i in range(args.repeats):
+            launched = time.time()
             t1 = time.perf_counter()
             r = run_processes(params, tmp / f"pr{i}" / "bag", logs_dir=tmp / f"pr{i}" / "logs", run_info={})
-            walls.append((time.perf_counter() - t1, r.wall_time_s))
-            lats.append(r.command_latency_s)
+            wall = time.perf_counter() - t1
             if r.exit_code != 0:
                 sys.exit(f"bench: separate-process run failed: {r.failure}")
-        best = min(walls)
-        print(f"separate processes: run {best[0]:.2f} s wall (router, recorder, 4 nodes: start to stop; best of "
-              f"{args.repeats}); step -> command p50 {statistics.median(x[0] for x in lats) * 1e3:.2f} ms, "
-              f"p90 {statistics.median(x[1] for x in lats) * 1e3:.2f} ms")
+            walls.append(wall)
+            lats.append(r.command_latency_s)
+            phases.append(_phases(tmp / f"pr{i}" / "logs" / "reentry_sim_node.log", launched, wall))
+        order = sorted(range(len(walls)), key=walls.__getitem__)
+        up, flight, stop = phases[order[0]]
+        print(f"separate processes: run {walls[order[0]]:.2f} s wall (router, recorder, 4 nodes: start to stop; best of "
+              f"{args.repeats}; median {statistics.median(walls):.2f}, worst {walls[order[-1]]:.2f}); best run: start-up "
+              f"{up:.2f} s, flight {flight:.2f} s, shutdown {stop:.2f} s; step -> command p50 "
+              f"{statistics.median(x[0] for x in lats) * 1e3:.2f} ms, p90 {statistics.median(x[1] for x in lats) * 1e3:.2f} ms")
 
         exe = Path(sys.executable).parent / "reentry-sil"
         for mode in ("in-process", "processes"):

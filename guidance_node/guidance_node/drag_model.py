@@ -28,12 +28,12 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from reentry_common.atmosphere import US76Atmosphere, us76
 from reentry_common.corridor import compute_corridor
 from reentry_common.earth import STANDARD_GRAVITY_MPS2, WGS84, EarthModel, initial_bearing_rad
 from reentry_common.flight_quantities import equilibrium_glide_ceiling_drag_mps2
+from reentry_common.root_finding import bracketed_root
 from reentry_common.vehicle import Vehicle
 
 __all__ = ["DragModel", "GuidanceCorridor", "eastward_factor_along_great_circle", "specific_energy_jpkg"]
@@ -75,7 +75,7 @@ class DragModel:
             return lo
         if f(hi) >= 0.0:
             return hi
-        return brentq(f, lo, hi, xtol=0.01)
+        return bracketed_root(f, lo, hi, xtol=0.01)
 
     def drag_at_heat_flux(self, speed_mps: float, heat_flux_wpm2: float) -> float:
         """Drag on the constant-heat-flux curve (thesis 3.2, eq. 69-71).

@@ -36,8 +36,8 @@ def _default_factory(desc):
             return str
         value = _SCALARS.get(name, 0)
         return lambda: value
-    if kind == Nodetype.NAME:
-        return lambda: get_message(arg)()
+    if kind == Nodetype.NAME:  # a nested message: its class is looked up when first built
+        return lambda: _classes[arg]()
     sub, size = arg
     if sub[0] == Nodetype.BASE and sub[1][0] in _DTYPES:
         dtype = _DTYPES[sub[1][0]]
@@ -59,20 +59,25 @@ def _make_class(typename):
     base = TYPESTORE.types[typename]
     _, fields = TYPESTORE.fielddefs[typename]
     names = tuple(name for name, _ in fields)
+    known = frozenset(names)
     factories = tuple(_default_factory(desc) for _, desc in fields)
+    named_factories = tuple(zip(names, factories))
+    count = len(names)
     pkg, _, short = typename.split('/')
 
     def __init__(self, *args, **kwargs):
-        if len(args) == len(names):  # positional: the deserializer's fast path
+        if len(args) == count:  # positional: the deserializer's fast path
             base.__init__(self, *args)
             return
         if args:
             raise TypeError(f'{short}() takes keyword arguments only')
-        unknown = kwargs.keys() - set(names)
+        if not kwargs:
+            base.__init__(self, *[f() for f in factories])
+            return
+        unknown = kwargs.keys() - known
         assert not unknown, \
             'Invalid arguments passed to constructor: %s' % ', '.join(sorted(unknown))
-        base.__init__(self, *[
-            kwargs[n] if n in kwargs else f() for n, f in zip(names, factories)])
+        base.__init__(self, *[kwargs[n] if n in kwargs else f() for n, f in named_factories])
 
     def __eq__(self, other):
         if not isinstance(other, base):

@@ -21,7 +21,7 @@ import sys
 import threading
 import time
 
-from rclpy_compat.transport import ROUTER_DEFAULTS, zenoh_config
+from rclpy_compat.zenoh_config import ROUTER_DEFAULTS, zenoh_config
 
 READY = 'rclpy_compat router ready'
 

@@ -5,10 +5,8 @@ copy, so no callback can change what another one (or the publisher) sees, exactl
 rclpy over any rmw. The in-process bus delivers synchronously, in subscription creation
 order, inside ``publish()``: deterministic.
 
-Zenoh: one session per context (as rmw_zenoh maps a context to a session), configured like
-rmw_zenoh's DEFAULT_RMW_ZENOH_SESSION_CONFIG (peer, connect to a router, multicast scouting
-off) but on 127.0.0.1; ``ZENOH_SESSION_CONFIG_URI`` and ``ZENOH_CONFIG_OVERRIDE`` are read
-as rmw_zenoh reads them (zenoh_config.cpp). Publishers and subscribers are zenoh-ext advanced
+Zenoh: one session per context (as rmw_zenoh maps a context to a session), configured as
+:mod:`rclpy_compat.zenoh_config` says. Publishers and subscribers are zenoh-ext advanced
 ones with rmw_zenoh's options; every sample carries the 33-byte attachment; liveliness tokens
 announce nodes, publishers and subscriptions; a liveliness subscriber keeps the graph.
 """
@@ -21,52 +19,8 @@ import time
 from rclpy_compat import wire
 from rclpy_compat.logging import get_logger
 from rclpy_compat.qos import DurabilityPolicy, HistoryPolicy, ReliabilityPolicy
-
-DEFAULT_ROUTER_PORT = 7447
-
-SESSION_DEFAULTS = {
-    'mode': '"peer"',
-    'connect/endpoints': f'["tcp/127.0.0.1:{DEFAULT_ROUTER_PORT}"]',
-    'listen/endpoints': '["tcp/127.0.0.1:0"]',
-    'scouting/multicast/enabled': 'false',
-    'scouting/gossip/enabled': 'true',
-    'scouting/gossip/target': '{router: ["router", "peer"], peer: ["router"]}',
-    'timestamping/enabled': 'true',
-    'queries_default_timeout': '600000',
-}
-
-ROUTER_DEFAULTS = {
-    'mode': '"router"',
-    'listen/endpoints': f'["tcp/127.0.0.1:{DEFAULT_ROUTER_PORT}"]',
-    'scouting/multicast/enabled': 'false',
-    'scouting/gossip/enabled': 'true',
-    'timestamping/enabled': 'true',
-    'routing/router/peers_failover_brokering': 'true',
-}
-
-
-def zenoh_config(defaults, uri_env, extra=None):
-    """A zenoh.Config: ``$uri_env`` file or ``defaults``, then ``extra``, then
-    ``ZENOH_CONFIG_OVERRIDE='key=json5;key=json5'``."""
-    import zenoh
-    uri = os.environ.get(uri_env, '')
-    if uri:
-        config = zenoh.Config.from_file(uri)
-    else:
-        config = zenoh.Config()
-        for key, value in defaults.items():
-            config.insert_json5(key, value)
-    for key, value in (extra or {}).items():
-        config.insert_json5(key, value)
-    for pair in os.environ.get('ZENOH_CONFIG_OVERRIDE', '').split(';'):
-        key, sep, value = pair.partition('=')
-        if sep and key:
-            try:
-                config.insert_json5(key.strip(), value)
-            except Exception:  # rmw_zenoh warns and ignores a bad pair
-                get_logger('rmw_zenoh_cpp').warn(
-                    f'Ignore the invalid configuration key-value pair: ({key}, {value})')
-    return config
+from rclpy_compat.zenoh_config import (DEFAULT_ROUTER_PORT, ROUTER_DEFAULTS,  # noqa: F401
+                                       SESSION_DEFAULTS, zenoh_config)
 
 
 class _Entity:
@@ -231,6 +185,7 @@ class _ZenohPublisher:
 class _ZenohSubscription:
 
     def __init__(self, transport, entity, deliver):
+        import zenoh
         import zenoh.ext as zx
         self.entity = entity
         self._deliver = deliver

@@ -65,8 +65,10 @@ class US76Atmosphere:
         self._lnp = np.log(np.asarray(pressure_pa, dtype=float)).tolist()
         self._lnrho = np.log(np.asarray(density_kgpm3, dtype=float)).tolist()
         self._a = np.asarray(speed_of_sound_mps, dtype=float).tolist()
-        self._lnrho_array = np.log(np.asarray(density_kgpm3, dtype=float))
-        self._z_array = z
+        # altitude_of_density: the log-density table flipped to increase, as np.interp needs,
+        # stored contiguous (a reversed view would be copied on every call).
+        self._lnrho_increasing = np.ascontiguousarray(np.log(np.asarray(density_kgpm3, dtype=float))[::-1])
+        self._z_of_lnrho = np.ascontiguousarray(np.asarray(z, dtype=float)[::-1])
 
     def _locate(self, altitude_m: float) -> tuple[int, float]:
         s = (altitude_m - self._z0) / self._dz
@@ -101,8 +103,7 @@ class US76Atmosphere:
         is inverted by interpolation. Values outside the table are clamped.
         """
         lnrho = np.log(np.asarray(density_kgpm3, dtype=float))
-        # np.interp needs increasing abscissae: flip the decreasing table.
-        return np.interp(lnrho, self._lnrho_array[::-1], self._z_array[::-1])
+        return np.interp(lnrho, self._lnrho_increasing, self._z_of_lnrho)
 
 
 def _cache_dir() -> Path:

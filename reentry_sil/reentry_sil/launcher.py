@@ -36,10 +36,13 @@ NODE_MODULES = {
     PLANT: "reentry_sim_node.sim_node",
 }
 _PR_SET_PDEATHSIG = 1
+RECORDER_NICENESS = 10
 
 
-def _die_with_parent():
+def _die_with_parent(niceness: int = 0):
     """In the child: get SIGKILL when the launcher dies (Linux), so no orphan survives it."""
+    if niceness:
+        os.nice(niceness)
     try:
         ctypes.CDLL("libc.so.6", use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
     except OSError:
@@ -80,13 +83,13 @@ def _stop(children: list[_Child], timeout_s: float = 5.0):
             c.popen.wait()
 
 
-def _spawn(name: str, argv: list[str], env: dict, logs_dir: Path) -> _Child:
+def _spawn(name: str, argv: list[str], env: dict, logs_dir: Path, niceness: int = 0) -> _Child:
     log_path = logs_dir / f"{name}.log"
     log = open(log_path, "w")
     # cwd: the logs folder, never the repository root, whose package folders (rclpy_compat/, ...) would
     # shadow the installed packages on ``python -m``'s sys.path[0].
     popen = subprocess.Popen(argv, env=env, stdin=subprocess.DEVNULL, stdout=log, stderr=subprocess.STDOUT,
-                             cwd=logs_dir, preexec_fn=_die_with_parent)
+                             cwd=logs_dir, preexec_fn=lambda: _die_with_parent(niceness))
     log.close()
     return _Child(name, popen, log_path)
 
@@ -119,7 +122,7 @@ def run_processes(parameters_file: Path, bag_dir: Path | None, *, run_info: dict
                 if files:
                     rec_args += ["-p", "attachment_files:=[" + ",".join(f"'{f}'" for f in files) + "]"]
                 children.append(_spawn(RECORDER, [sys.executable, "-m", "reentry_sil.recorder_node", *rec_args],
-                                       env, logs_dir))
+                                       env, logs_dir, niceness=RECORDER_NICENESS))
                 # The plant starts flying once the recorder hears every topic (and the chain is up).
                 node_args = ros_args + ["-p", f"{PLANT}:recorder_node:={RECORDER}"]
             for name, module in NODE_MODULES.items():

@@ -90,6 +90,7 @@ class RecorderNode(Node):
         self.writer = BagWriter(Path(bag_dir), run_info=run_info or {}, attachments=files,
                                 compression=self.get_parameter("compression").value)
         self.last_message_at = time.monotonic()
+        self._last_stamp_ns = dict.fromkeys((t.name for t in TOPICS), -1)
         for t in TOPICS:
             self.writer.add_topic(t.name, t.type, QosProfile(depth=t.depth))
             self.create_subscription(message_type(t.type), t.name,
@@ -98,10 +99,20 @@ class RecorderNode(Node):
         self.stop_requested_at: float | None = None
 
     @property
+    def complete(self) -> bool:
+        """Every topic has a message of the newest step (as after the plant's last step: each node
+        answers every step, so nothing of the flight is still on its way)."""
+        stamps = set(self._last_stamp_ns.values())
+        return len(stamps) == 1 and -1 not in stamps
+
+    @property
     def done(self) -> bool:
-        """After a stop request: once no message came for 0.3 s (at most 3 s), so the last step is in."""
+        """After a stop request: at once if :attr:`complete`, else once no message came for 0.3 s
+        (at most 3 s), so a step still on its way is in."""
         if self.stop_requested_at is None:
             return False
+        if self.complete:
+            return True
         now = time.monotonic()
         return now - self.last_message_at > 0.3 or now - self.stop_requested_at > 3.0
 
@@ -110,7 +121,9 @@ class RecorderNode(Node):
             self.stop_requested_at = time.monotonic()
 
     def _record(self, topic_name: str, data: bytes):
-        self.writer.write(topic_name, cdr_stamp_ns(data), bytes(data))
+        stamp_ns = cdr_stamp_ns(data)
+        self.writer.write(topic_name, stamp_ns, bytes(data))
+        self._last_stamp_ns[topic_name] = max(stamp_ns, self._last_stamp_ns[topic_name])
         self.last_message_at = time.monotonic()
 
     def close(self):

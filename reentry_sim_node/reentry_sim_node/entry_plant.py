@@ -14,9 +14,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from scipy.optimize import brentq
-
 from reentry_common.earth import eci_state_from_earth_relative, geodetic_latitude_altitude
+from reentry_common.root_finding import bracketed_root
 from reentry_common.scenario import Scenario
 
 from .dynamics import EntryDynamics, FlightPoint
@@ -137,4 +136,4 @@ class EntryPlant:
 
         if excess(0.0) <= 0.0:
             return 0.0
-        return brentq(excess, 0.0, 1.0, xtol=1e-12, rtol=1e-12)
+        return bracketed_root(excess, 0.0, 1.0, xtol=1e-12, rtol=1e-12)
