@@ -32,5 +32,10 @@ pip=(.venv/bin/python -m pip --disable-pip-version-check -q)
 "${pip[@]}" install --no-deps \
   -e ./rclpy_compat -e ./reentry_common -e ./reentry_sim_node -e ./navigation_node \
   -e ./guidance_node -e ./control_node -e ./reentry_sil
+# Editable installs leave the sources uncompiled, and with PYTHONDONTWRITEBYTECODE set (as on
+# this project's machines) every node process would compile them again at start-up (~0.05 s of
+# CPU each; five start at once in a separate-process run). A stale .pyc is ignored by Python.
+.venv/bin/python -m compileall -q -x '/(tests|\.venv)/' \
+  rclpy_compat reentry_common reentry_sim_node navigation_node guidance_node control_node reentry_sil
 .venv/bin/reentry-sil --help >/dev/null
 echo "setup: done. Try: .venv/bin/reentry-sil --help"
