@@ -106,6 +106,9 @@ def main():
               f"{args.repeats}; median {statistics.median(walls):.2f}, worst {walls[order[-1]]:.2f}); best run: start-up "
               f"{up:.2f} s, flight {flight:.2f} s, shutdown {stop:.2f} s; step -> command p50 "
               f"{statistics.median(x[0] for x in lats) * 1e3:.2f} ms, p90 {statistics.median(x[1] for x in lats) * 1e3:.2f} ms")
+        worst = walls[order[-1]]
+        print(f"target (issue 4): separate-process IXV run < 5 s wall -> {'met' if worst < 5.0 else 'NOT met'} "
+              f"by the worst of {args.repeats} ({worst:.2f} s)")
 
         exe = Path(sys.executable).parent / "reentry-sil"
         for mode in ("in-process", "processes"):
