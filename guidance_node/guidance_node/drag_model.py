@@ -32,7 +32,10 @@ import numpy as np
 from reentry_common.atmosphere import US76Atmosphere, us76
 from reentry_common.corridor import compute_corridor
 from reentry_common.earth import STANDARD_GRAVITY_MPS2, WGS84, EarthModel, initial_bearing_rad
-from reentry_common.flight_quantities import equilibrium_glide_ceiling_drag_mps2
+from reentry_common.flight_quantities import (
+    equilibrium_glide_ceiling_drag_mps2,
+    rotating_earth_effective_gravity_mps2,
+)
 from reentry_common.root_finding import bracketed_root
 from reentry_common.vehicle import Vehicle
 
@@ -166,7 +169,7 @@ def rotating_earth_ceiling_drag_mps2(
     for _ in range(iterations):
         r = earth.equatorial_radius_m + h
         g = earth.mu_m3ps2 / (r * r)
-        g_eff = g - 2.0 * w * speed_mps * eastward_factor - w * w * r * math.cos(latitude_rad) ** 2
+        g_eff = rotating_earth_effective_gravity_mps2(g, speed_mps, r, eastward_factor, latitude_rad, w)
         _, cl, cd = drag_model.coefficients(speed_mps, h)
         drag = equilibrium_glide_ceiling_drag_mps2(g_eff, speed_mps, r, cl / cd)
         if drag <= 0.0:

@@ -104,3 +104,21 @@ def equilibrium_glide_ceiling_drag_mps2(
     full lift up, so no lift is left for control.
     """
     return gravity_mps2 * (1.0 - speed_mps * speed_mps / (gravity_mps2 * radius_m)) / lift_to_drag
+
+
+def rotating_earth_effective_gravity_mps2(
+    gravity_mps2: float, speed_mps: float, radius_m: float, eastward_factor: float, latitude_rad: float,
+    rotation_rate_rps: float,
+) -> float:
+    """Gravity less the Coriolis and centripetal terms of horizontal flight over a rotating Earth.
+
+    Vinh, Busemann & Culp, *Hypersonic and Planetary Entry Flight Mechanics* (1980), eq. 2-57 with
+    gamma = 0: the radial balance of horizontal flight with Earth-relative speed V is
+    ``L cos(bank) = g - V^2/r - 2 w V cos(phi) sin(psi) - w^2 r cos^2(phi)``, so
+    ``equilibrium_glide_ceiling_drag_mps2(g_eff, V, r, L/D)`` with this ``g_eff`` is the ceiling on
+    the rotating Earth. ``eastward_factor`` is ``cos(phi) sin(psi)`` (psi: heading from north),
+    ``phi`` the (geocentric) latitude.
+    """
+    w = rotation_rate_rps
+    return gravity_mps2 - 2.0 * w * speed_mps * eastward_factor - w * w * radius_m * math.cos(latitude_rad) ** 2
+

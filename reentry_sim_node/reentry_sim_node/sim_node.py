@@ -241,7 +241,7 @@ class ReentrySimNode(Node):
         kv_type = message_type("diagnostic_msgs/msg/KeyValue")
         levels = (status_type.OK, status_type.WARN, status_type.ERROR)
         statuses = []
-        for s in corridor_statuses(fp, self.vehicle.limits, self.params.corridor_warn_margin):
+        for s in corridor_statuses(fp, self.vehicle.limits, self.params.corridor_warn_margin, self.plant.dynamics.earth):
             st = status_type()
             st.level = levels[s.level]
             st.name = f"corridor/{s.name}"

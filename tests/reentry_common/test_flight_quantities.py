@@ -12,6 +12,7 @@ from reentry_common.flight_quantities import (
     equilibrium_glide_ceiling_drag_mps2,
     load_factor_g,
     radiative_heat_flux_wpm2,
+    rotating_earth_effective_gravity_mps2,
 )
 from reentry_common.vehicle import AngleOfAttackSchedule, ConstantAero, Vehicle
 
@@ -85,3 +86,51 @@ def test_ceiling_drag_holds_level_flight_in_the_equations_of_motion():
     d = dyn.derivatives(state, 1.0, 0.0)
     radial = d[3] + v * v / r  # r'' for a horizontal velocity along +y at (r, 0, 0)
     assert abs(radial) < 1e-6 * earth.mu_m3ps2 / r**2
+
+
+@pytest.mark.parametrize("latitude_deg, heading_deg", [(0.0, 90.0), (0.0, 270.0), (35.0, 60.0), (-50.0, 200.0)])
+def test_rotating_ceiling_holds_level_flight_in_the_equations_of_motion(latitude_deg, heading_deg):
+    """On the rotating-Earth ceiling (bank 0, Earth-relative gamma 0) the plant's ECI equations of motion give
+    no radial acceleration, for eastward, westward and oblique headings at several latitudes.
+
+    A spherical point-mass Earth that rotates; the Earth-relative velocity is horizontal with the given heading.
+    The altitude where the flown drag equals ``equilibrium_glide_ceiling_drag_mps2(g_eff, V, r, L/D)`` is found
+    by root finding, then |r|'' = a.r_hat + |v_i|^2/|r| (the inertial velocity is horizontal too) must vanish.
+    The thesis' non-rotating ceiling fails the same check by the Coriolis and centripetal terms.
+    """
+    from reentry_sim_node.dynamics import EntryDynamics
+
+    earth = replace(WGS84, j2=0.0, flattening=0.0)
+    w = earth.rotation_rate_rps
+    vehicle = Vehicle("flat", 1840.0, 7.26, 0.7, ConstantAero(0.5, 0.714), AngleOfAttackSchedule([0, 1], [0, 0]))
+    dyn = EntryDynamics(vehicle, earth=earth)
+    atm = us76()
+    v, phi, psi = 6500.0, math.radians(latitude_deg), math.radians(heading_deg)
+
+    def ceiling(h, rotating=True):
+        r = earth.equatorial_radius_m + h
+        g = earth.mu_m3ps2 / r**2
+        if rotating:
+            g = rotating_earth_effective_gravity_mps2(g, v, r, math.cos(phi) * math.sin(psi), phi, w)
+        return equilibrium_glide_ceiling_drag_mps2(g, v, r, 0.5 / 0.714)
+
+    def radial_acceleration(h):
+        r = earth.equatorial_radius_m + h
+        up = (math.cos(phi), 0.0, math.sin(phi))
+        north, east = (-math.sin(phi), 0.0, math.cos(phi)), (0.0, 1.0, 0.0)
+        v_rel = [v * (math.cos(psi) * n + math.sin(psi) * e) for n, e in zip(north, east)]
+        pos = [r * u for u in up]
+        v_i = [v_rel[0] - w * pos[1], v_rel[1] + w * pos[0], v_rel[2]]  # + w x r, w along z
+        d = dyn.derivatives(pos + v_i + [0.0], 1.0, 0.0)
+        assert abs(sum(a * b for a, b in zip(v_i, up))) < 1e-9  # horizontal inertial velocity
+        return sum(a * b for a, b in zip(d[3:6], up)) + sum(x * x for x in v_i) / r
+
+    def drag_excess(h, rotating=True):
+        rho = atm(h).density_kgpm3
+        return 0.5 * rho * v * v * 7.26 * 0.714 / 1840.0 - ceiling(h, rotating)
+
+    g_scale = earth.mu_m3ps2 / earth.equatorial_radius_m**2
+    h = brentq(drag_excess, 30e3, 120e3, xtol=1e-6)
+    assert abs(radial_acceleration(h)) < 1e-6 * g_scale
+    h_thesis = brentq(lambda x: drag_excess(x, rotating=False), 30e3, 120e3, xtol=1e-6)
+    assert abs(radial_acceleration(h_thesis)) > 1e-3 * g_scale

@@ -29,11 +29,18 @@ def test_levels_and_margins():
 
 
 def test_ceiling_status_from_its_closed_form():
-    """Ceiling drag g (1 - V^2/(g r)) / (L/D): flying with less drag than that is a WARN."""
+    """Ceiling drag (g - V^2/r - 2 w V cos(phi) sin(psi) - w^2 r cos^2(phi)) / (L/D) (Vinh eq. 2-57, gamma 0),
+    by hand for a northbound and an eastbound point at 30 deg: flying with less drag than that is a WARN."""
+    w = 7.292115e-5
+    for heading_deg, sin_psi in ((0.0, 0.0), (90.0, 1.0)):
+        phi = math.radians(30.0)
+        fp = _fp(latitude_rad=phi, heading_rad=math.radians(heading_deg))
+        g_eff = 9.65 - 2 * w * 5000.0 * math.cos(phi) * sin_psi - w * w * 6.428e6 * math.cos(phi) ** 2
+        ceiling = (g_eff - 5000.0**2 / 6.428e6) / (0.5 / 0.714)
+        st = {s.name: s for s in corridor_statuses(fp, LIMITS, 0.1)}["ceiling"]
+        assert st.limit == pytest.approx(ceiling, rel=1e-12)
+    assert st.limit < (9.65 - 5000.0**2 / 6.428e6) / (0.5 / 0.714) - 0.5  # eastward: under the thesis ceiling
     fp = _fp()
-    ceiling = 9.65 * (1 - 5000.0**2 / (9.65 * 6.428e6)) / (0.5 / 0.714)
-    st = {s.name: s for s in corridor_statuses(fp, LIMITS, 0.1)}["ceiling"]
-    assert st.limit == pytest.approx(ceiling)
     assert st.level == OK  # 14 m/s^2 > ceiling
     low = {s.name: s for s in corridor_statuses(_fp(drag_mps2=1.0), LIMITS, 0.1)}["ceiling"]
     assert low.level == WARN and low.margin < 0
