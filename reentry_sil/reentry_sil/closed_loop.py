@@ -29,7 +29,6 @@ from reentry_common.scenario import Scenario
 from reentry_common.vehicle import Vehicle
 from reentry_sim_node.dynamics import EntryDynamics, FlightPoint
 from reentry_sim_node.entry_plant import EntryPlant, PlantSettings
-from reentry_sim_node.truth_outputs import truth_outputs
 
 __all__ = ["ClosedLoopResult", "navigation_pass_through", "guidance_target", "guidance_model_for", "fly_closed_loop"]
 
@@ -38,7 +37,7 @@ def navigation_pass_through(plant: EntryPlant) -> NavigationState:
     """Perfect navigation, by the same path as the nodes: the plant's truth outputs in the contract's
     frames (ECEF position, body attitude and velocity, body specific force), the navigation solution
     rebuilt from them, and the guidance's inputs from that (so a node run flies the same numbers)."""
-    out = truth_outputs(plant.dynamics, plant.time_s, plant.state, plant.bank_rad)
+    out = plant.truth()
     solution = navigation_solution_from_body(plant.time_s, out.position_ecef_m, out.orientation_xyzw,
                                              out.velocity_body_mps, out.specific_force_body_mps2, plant.dynamics.earth)
     return navigation_state_from_solution(solution, plant.dynamics.atmosphere)

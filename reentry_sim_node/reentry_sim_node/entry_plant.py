@@ -19,6 +19,7 @@ from reentry_common.root_finding import bracketed_root
 from reentry_common.scenario import Scenario
 
 from .dynamics import EntryDynamics, FlightPoint
+from .truth_outputs import TruthOutputs, truth_outputs
 
 __all__ = ["PlantSettings", "EntryPlant", "StopReason"]
 
@@ -78,13 +79,20 @@ class EntryPlant:
         self.stop_reason = StopReason.RUNNING
         self._mach_trigger = scenario.target.mach
         self._max_altitude_m = eip.altitude_m + settings.skip_out_margin_m
+        self._truth: TruthOutputs | None = None
 
     @property
     def stopped(self) -> bool:
         return self.stop_reason != StopReason.RUNNING
 
+    def truth(self) -> TruthOutputs:
+        """The truth outputs of the current state (computed once per step)."""
+        if self._truth is None:
+            self._truth = truth_outputs(self.dynamics, self.time_s, self.state, self.bank_rad)
+        return self._truth
+
     def flight_point(self) -> FlightPoint:
-        return self.dynamics.flight_point(self.time_s, self.state, self.bank_rad)
+        return self.truth().flight
 
     def _mach_and_altitude(self, s) -> tuple[float, float]:
         earth = self.dynamics.earth
@@ -105,6 +113,7 @@ class EntryPlant:
         cfg = self.settings
         dt = cfg.gnc_step_s
         start = self.state
+        self._truth = None
         new = self.dynamics.propagate(start, bank_rad, dt, cfg.rk4_substeps)
         mach_new, h_new = self._mach_and_altitude(new)
         self.bank_rad = bank_rad

@@ -26,7 +26,6 @@ from reentry_common.vehicle import load_vehicle
 from .corridor_monitor import corridor_statuses
 from .dynamics import EntryDynamics
 from .entry_plant import EntryPlant, PlantSettings, StopReason
-from .truth_outputs import truth_outputs
 
 __all__ = ["SimNodeParameters", "ReentrySimNode", "main"]
 
@@ -202,7 +201,7 @@ class ReentrySimNode(Node):
     # -- outputs ------------------------------------------------------------------------------
     def _publish_step(self):
         t_ns = self._step_ns = self._stamp_ns()
-        out = truth_outputs(self.plant.dynamics, self.plant.time_s, self.plant.state, self.plant.bank_rad)
+        out = self.plant.truth()
         fp = out.flight
         types, pub = self._types, self._pub
         every = self.params.progress_interval_s
