@@ -19,8 +19,7 @@ import time
 from rclpy_compat import wire
 from rclpy_compat.logging import get_logger
 from rclpy_compat.qos import DurabilityPolicy, HistoryPolicy, ReliabilityPolicy
-from rclpy_compat.zenoh_config import (DEFAULT_ROUTER_PORT, ROUTER_DEFAULTS,  # noqa: F401
-                                       SESSION_DEFAULTS, zenoh_config)
+from rclpy_compat.zenoh_config import SESSION_DEFAULTS, zenoh_config
 
 
 class _Entity:
@@ -185,7 +184,6 @@ class _ZenohPublisher:
 class _ZenohSubscription:
 
     def __init__(self, transport, entity, deliver):
-        import zenoh
         import zenoh.ext as zx
         self.entity = entity
         self._deliver = deliver

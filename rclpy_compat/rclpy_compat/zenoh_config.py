@@ -3,7 +3,8 @@
 Sessions are configured like rmw_zenoh's DEFAULT_RMW_ZENOH_SESSION_CONFIG (peer, connect to a
 router, multicast scouting off) but on 127.0.0.1, the router like DEFAULT_RMW_ZENOH_ROUTER_CONFIG;
 ``ZENOH_SESSION_CONFIG_URI`` / ``ZENOH_ROUTER_CONFIG_URI`` and ``ZENOH_CONFIG_OVERRIDE`` are read
-as rmw_zenoh reads them. This module imports only zenoh, so the router process starts fast.
+as rmw_zenoh reads them. This module needs only zenoh and the runtime's logger (not the
+message layer), so the router process starts fast.
 """
 import os
 
