@@ -79,6 +79,7 @@ class EntryPlant:
         self.stop_reason = StopReason.RUNNING
         self._mach_trigger = scenario.target.mach
         self._max_altitude_m = eip.altitude_m + settings.skip_out_margin_m
+        self._point_and_aero = None  # of the current state, computed when first asked for
         self._truth: TruthOutputs | None = None
 
     @property
@@ -88,11 +89,18 @@ class EntryPlant:
     def truth(self) -> TruthOutputs:
         """The truth outputs of the current state (computed once per step)."""
         if self._truth is None:
-            self._truth = truth_outputs(self.dynamics, self.time_s, self.state, self.bank_rad)
+            self._truth = truth_outputs(self.dynamics, self.time_s, self.state, self.bank_rad,
+                                        self._flight_point_and_aero())
         return self._truth
 
     def flight_point(self) -> FlightPoint:
-        return self.truth().flight
+        return self._flight_point_and_aero()[0]
+
+    def _flight_point_and_aero(self):
+        if self._point_and_aero is None:
+            self._point_and_aero = self.dynamics.flight_point_and_aero_acceleration(
+                self.time_s, self.state, self.bank_rad)
+        return self._point_and_aero
 
     def _mach_and_altitude(self, s) -> tuple[float, float]:
         earth = self.dynamics.earth
@@ -113,7 +121,7 @@ class EntryPlant:
         cfg = self.settings
         dt = cfg.gnc_step_s
         start = self.state
-        self._truth = None
+        self._point_and_aero = self._truth = None
         new = self.dynamics.propagate(start, bank_rad, dt, cfg.rk4_substeps)
         mach_new, h_new = self._mach_and_altitude(new)
         self.bank_rad = bank_rad

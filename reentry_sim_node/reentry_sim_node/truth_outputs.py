@@ -21,10 +21,15 @@ class TruthOutputs:
     specific_force_body_mps2: tuple[float, float, float]  # aerodynamic acceleration in base_link
 
 
-def truth_outputs(dynamics: EntryDynamics, t: float, state: Sequence[float], bank_rad: float) -> TruthOutputs:
-    """Truth state of ``state`` (ECI) at time ``t`` with the bank held, as the topics carry it."""
+def truth_outputs(dynamics: EntryDynamics, t: float, state: Sequence[float], bank_rad: float,
+                  point_and_aero=None) -> TruthOutputs:
+    """Truth state of ``state`` (ECI) at time ``t`` with the bank held, as the topics carry it.
+
+    ``point_and_aero``: ``dynamics.flight_point_and_aero_acceleration(t, state, bank_rad)`` if the
+    caller has it already.
+    """
     earth = dynamics.earth
-    fp, aero_eci = dynamics.flight_point_and_aero_acceleration(t, state, bank_rad)
+    fp, aero_eci = point_and_aero or dynamics.flight_point_and_aero_acceleration(t, state, bank_rad)
     w = earth.rotation_rate_rps
     r_eci = state[0:3]
     v_rel_eci = (state[3] + w * state[1], state[4] - w * state[0], state[5])
