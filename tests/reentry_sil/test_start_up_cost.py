@@ -11,8 +11,9 @@ import sys
 
 import pytest
 
-NODE_MODULES = ["reentry_sim_node.sim_node", "navigation_node.navigation_node", "guidance_node.guidance_node",
-                "control_node.control_node", "reentry_sil.recorder_node"]
+from reentry_sil.launcher import NODE_MODULES as LAUNCHED
+
+NODE_MODULES = [*LAUNCHED.values(), "reentry_sil.recorder_node"]  # what the launcher runs with python -m
 
 
 def _imported_after(module, tmp_path, watch):
