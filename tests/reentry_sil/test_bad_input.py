@@ -6,15 +6,10 @@ with no process left behind and no bag started (the refusal comes before any nod
 All cases start at once (one child per case and mode, each with its own output folder) and are
 checked one by one, which keeps the file at a few seconds of wall time.
 """
-import os
 import subprocess
-import time
-import uuid
-from pathlib import Path
 
 import pytest
 
-TAG = "REENTRY_SIL_TEST_TAG"
 GOOD = """\
 eip: {altitude_m: 120000.0, latitude_deg: -4.48, longitude_deg: 173.48, velocity_mps: 7434.85,
       heading_deg: 86.69, flight_path_angle_deg: -1.2}
@@ -39,24 +34,12 @@ CASES = {  # name: (scenario text or None for a missing file, extra arguments, f
 MODES = ("in-process", "processes")
 
 
-def _tagged(tag):
-    pids = []
-    for entry in Path("/proc").iterdir():
-        if entry.name.isdigit() and int(entry.name) != os.getpid():
-            try:
-                if f"{TAG}={tag}".encode() in Path(f"/proc/{entry.name}/environ").read_bytes().split(b"\0"):
-                    pids.append(int(entry.name))
-            except OSError:
-                pass
-    return pids
-
-
 @pytest.fixture(scope="module")
-def results(reentry_sil_exe, tmp_path_factory):
+def results(reentry_sil_exe, tmp_path_factory, process_tag):
     """{(case, mode): (returncode, stderr, out dir)} of every case, all started at once; and the survivors."""
     base = tmp_path_factory.mktemp("bad_input")
-    tag = uuid.uuid4().hex
-    env = dict(os.environ, **{TAG: tag})
+    tag = process_tag()
+    env = tag.env()
     procs = {}
     for name, (text, extra, _) in CASES.items():
         scenario = base / f"{name}.yaml"
@@ -77,10 +60,7 @@ def results(reentry_sil_exe, tmp_path_factory):
             if p.poll() is None:
                 p.kill()
                 p.communicate()
-    deadline = time.monotonic() + 5.0
-    while _tagged(tag) and time.monotonic() < deadline:
-        time.sleep(0.1)
-    return done, _tagged(tag)
+    return done, list(tag.survivors(timeout_s=5.0))
 
 
 @pytest.mark.parametrize("mode", MODES)

@@ -12,7 +12,6 @@ import subprocess
 import sys
 import threading
 import time
-import uuid
 from pathlib import Path
 
 import pytest
@@ -22,44 +21,7 @@ from reentry_sil.mission import fly_mission, prepare_mission
 from reentry_sil.run_parameters import run_parameters, write_parameters_file
 from reentry_sil.trajectory import load_trajectory
 
-TAG = "REENTRY_SIL_TEST_TAG"
-
-
 # -- helpers ----------------------------------------------------------------------------------
-def _environ(pid: int) -> dict[str, str]:
-    try:
-        raw = Path(f"/proc/{pid}/environ").read_bytes()
-    except OSError:
-        return {}
-    return dict(item.split("=", 1) for item in raw.decode(errors="replace").split("\0") if "=" in item)
-
-
-def _cmdline(pid: int) -> list[str]:
-    try:
-        return Path(f"/proc/{pid}/cmdline").read_bytes().decode(errors="replace").split("\0")
-    except OSError:
-        return []
-
-
-def tagged_processes(tag: str) -> dict[int, dict[str, str]]:
-    """{pid: environ} of live (non-zombie) processes carrying ``REENTRY_SIL_TEST_TAG=tag``."""
-    out = {}
-    for entry in Path("/proc").iterdir():
-        if entry.name.isdigit() and int(entry.name) != os.getpid():
-            env = _environ(int(entry.name))
-            if env.get(TAG) == tag:
-                out[int(entry.name)] = env
-    return out
-
-
-def assert_no_survivors(tag: str, timeout_s: float = 10.0):
-    deadline = time.monotonic() + timeout_s
-    while tagged_processes(tag) and time.monotonic() < deadline:
-        time.sleep(0.1)
-    left = {pid: " ".join(_cmdline(pid)) for pid in tagged_processes(tag)}
-    assert not left, f"processes left behind: {left}"
-
-
 def _numbers(tree, prefix=""):
     """{path: float} of every number in a JSON tree (booleans and strings left out)."""
     out = {}
@@ -87,15 +49,15 @@ def ixv(repo):
 
 
 @pytest.fixture(scope="module")
-def flights(ixv, repo, reentry_sil_exe, tmp_path_factory):
+def flights(ixv, repo, reentry_sil_exe, tmp_path_factory, process_tag):
     """One in-process flight, then two separate-process flights at the same time: one through fly_mission in
     this process, one `reentry-sil run --mode processes` in a child; meanwhile the node processes of both are
     sampled from /proc (their ROS_DOMAIN_ID and zenoh router endpoint)."""
     base = tmp_path_factory.mktemp("flights")
     in_process = fly_mission(ixv, base / "in_process", "in-process")
 
-    tag_b, tag_c = f"b-{uuid.uuid4().hex}", f"c-{uuid.uuid4().hex}"
-    env_c = dict(os.environ, **{TAG: tag_c})
+    tag_b, tag_c = process_tag("b-"), process_tag("c-")
+    env_c = tag_c.env()
     child = subprocess.Popen([reentry_sil_exe, "run", "--mode", "processes", "--scenario",
                               str(repo / "scenarios" / "ixv_nominal.yaml"), "--out", str(base / "child")],
                              env=env_c, cwd=base, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -105,26 +67,26 @@ def flights(ixv, repo, reentry_sil_exe, tmp_path_factory):
     def sample():
         while not stop.is_set():
             for tag in seen:
-                for pid, env in tagged_processes(tag).items():
+                for pid, env in tag.processes().items():
                     if env.get("RMW_IMPLEMENTATION") == "rmw_zenoh_cpp":
-                        args = _cmdline(pid)
+                        args = tag.cmdline(pid)
                         module = args[args.index("-m") + 1] if "-m" in args else args[0]
                         seen[tag].add((module, env.get("ROS_DOMAIN_ID"), env.get("ZENOH_CONFIG_OVERRIDE")))
             time.sleep(0.05)
 
     sampler = threading.Thread(target=sample, daemon=True)
     sampler.start()
-    saved = os.environ.get(TAG)
-    os.environ[TAG] = tag_b
+    saved = os.environ.get(tag_b.VAR)
+    os.environ[tag_b.VAR] = tag_b.value
     try:
         t0 = time.perf_counter()
         separate = fly_mission(ixv, base / "separate", "processes")
         wall_b = time.perf_counter() - t0
     finally:
         if saved is None:
-            os.environ.pop(TAG)
+            os.environ.pop(tag_b.VAR)
         else:
-            os.environ[TAG] = saved
+            os.environ[tag_b.VAR] = saved
     try:
         out, err = child.communicate(timeout=120)
     finally:
@@ -171,8 +133,9 @@ def test_two_separate_process_runs_at_once_stay_isolated(flights):
         steps = len(traj.stamps_ns)
         assert steps > 1000
         assert {t.name: traj.counts.get(t.name, 0) for t in TOPICS} == {t.name: steps for t in TOPICS}
-    assert_no_survivors(tag_b)
-    assert_no_survivors(tag_c)
+    for tag in (tag_b, tag_c):
+        left = tag.survivors(timeout_s=10.0)
+        assert not left, f"processes left behind: {left}"
 
 
 # -- in-process lockstep rules ----------------------------------------------------------------

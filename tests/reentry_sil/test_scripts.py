@@ -12,42 +12,27 @@ import signal
 import subprocess
 import sys
 import time
-import uuid
-from pathlib import Path
 
 import pytest
 
 from reentry_common.topics import CONTROL, GUIDANCE, NAVIGATION, PLANT, TOPICS
 from rclpy_compat.router import free_port
 
-TAG = "REENTRY_SIL_TEST_TAG"
 SCRIPTS = ("start_router", "run_node", "record", "run_sil", "replay")
-
-
-def _tagged(tag):
-    pids = []
-    for entry in Path("/proc").iterdir():
-        if entry.name.isdigit() and int(entry.name) != os.getpid():
-            try:
-                if f"{TAG}={tag}".encode() in Path(f"/proc/{entry.name}/environ").read_bytes().split(b"\0"):
-                    pids.append(int(entry.name))
-            except OSError:
-                pass
-    return pids
 
 
 class Processes:
     """Processes started by one test (all with one tag); ``close()`` stops every one still running."""
 
-    def __init__(self, repo, tmp_path):
+    def __init__(self, repo, tmp_path, tag):
         self.repo, self.tmp = repo, tmp_path
-        self.tag = uuid.uuid4().hex
+        self.tag = tag
         self.port = free_port()
         self.domain = 1 + (os.getpid() + hash(str(tmp_path))) % 232
         self.started: list[subprocess.Popen] = []
 
     def script(self, name, *args, stdout=None, stderr=None):
-        env = dict(os.environ, **{TAG: self.tag})
+        env = self.tag.env()
         for k in ("RMW_IMPLEMENTATION", "ROS_DOMAIN_ID", "ZENOH_CONFIG_OVERRIDE", "ZENOH_SESSION_CONFIG_URI"):
             env.pop(k, None)
         p = subprocess.Popen([str(self.repo / "scripts" / name), *map(str, args)], env=env, cwd=self.tmp,
@@ -105,14 +90,11 @@ def _wait_for_line(p, text, timeout_s):
 
 
 @pytest.fixture
-def procs(repo, tmp_path):
-    made = Processes(repo, tmp_path)
+def procs(repo, tmp_path, process_tag):
+    made = Processes(repo, tmp_path, process_tag())
     yield made
     made.close()
-    deadline = time.monotonic() + 5.0
-    while _tagged(made.tag) and time.monotonic() < deadline:
-        time.sleep(0.1)
-    assert _tagged(made.tag) == [], "processes left behind"
+    assert made.tag.survivors(timeout_s=5.0) == {}, "processes left behind"
 
 
 @pytest.fixture(scope="module")
@@ -213,8 +195,7 @@ def test_control_node_that_never_answers(repo, tmp_path, procs, ixv):
     procs.node(GUIDANCE, params)
     from rclpy_compat.router import node_environment
 
-    env = node_environment(procs.port, procs.domain)
-    env[TAG] = procs.tag
+    env = procs.tag.env(node_environment(procs.port, procs.domain))
     control = subprocess.Popen([sys.executable, str(silent)], env=env, cwd=tmp_path, stdin=subprocess.DEVNULL,
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     procs.started.append(control)
