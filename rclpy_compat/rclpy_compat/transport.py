@@ -145,11 +145,7 @@ class _ZenohPublisher:
         self.entity = entity
         qos = entity.qos
         history, depth, reliability, durability = wire.adapted_qos(qos)
-        eid = transport.next_id()
-        self.token_key = wire.liveliness_keyexpr(
-            transport.domain_id, transport.zid, entity.node._nid, eid, 'publisher',
-            entity.node.get_namespace(), entity.node.get_name(), topic=entity.topic,
-            typename=entity.typename, qos=qos)
+        self.token_key = transport.entity_token_key(entity, 'publisher')
         self.gid = wire.entity_gid(self.token_key)
         self.keyexpr = wire.topic_keyexpr(transport.domain_id, entity.topic, entity.typename)
         reliable = reliability == ReliabilityPolicy.RELIABLE
@@ -189,11 +185,7 @@ class _ZenohSubscription:
         self._deliver = deliver
         qos = entity.qos
         history, depth, reliability, durability = wire.adapted_qos(qos)
-        eid = transport.next_id()
-        self.token_key = wire.liveliness_keyexpr(
-            transport.domain_id, transport.zid, entity.node._nid, eid, 'subscription',
-            entity.node.get_namespace(), entity.node.get_name(), topic=entity.topic,
-            typename=entity.typename, qos=qos)
+        self.token_key = transport.entity_token_key(entity, 'subscription')
         self.keyexpr = wire.topic_keyexpr(transport.domain_id, entity.topic, entity.typename)
         options = {}
         if durability == DurabilityPolicy.TRANSIENT_LOCAL:
@@ -270,6 +262,13 @@ class ZenohTransport:
     def next_id(self):
         with self._ids_lock:
             return next(self._ids)
+
+    def entity_token_key(self, entity, kind):
+        """Liveliness key of a new publisher or subscription (``kind``) of ``entity.node``."""
+        node = entity.node
+        return wire.liveliness_keyexpr(
+            self.domain_id, self.zid, node._nid, self.next_id(), kind, node.get_namespace(),
+            node.get_name(), topic=entity.topic, typename=entity.typename, qos=entity.qos)
 
     def add_node(self, node):
         node._nid = self.next_id()
