@@ -180,9 +180,12 @@ def record(argv: list[str]):
         "Record every topic of the contract into a rosbag2 MCAP bag, with the recorder node\n"
         "(reentry_recorder) on its own process. Stop it with Ctrl-C or SIGTERM: it drains what is still\n"
         "arriving and closes the bag (metadata.yaml + .mcap), which 'reentry-sil' tools and ros2 bag read.",
-        "Start it before the plant, and give the plant -p recorder_node:=reentry_recorder: step 0 then waits\n"
-        "until the recorder hears every topic, so the bag starts at t = 0.\n\n"
+        "Start it before the nodes, and give all four nodes -p recorder_node:=reentry_recorder: each then opens\n"
+        "its inputs only once its writers have matched the recorder, and step 0 waits until the recorder hears\n"
+        "every topic, so the bag holds every message from t = 0.\n\n"
         "example:\n  scripts/record --bag /tmp/ixv_bag --router-port 7447 --attach scenarios/ixv_nominal.yaml\n"
+        "  scripts/run_node navigation_node --params-file D/parameters.yaml -p recorder_node:=reentry_recorder &\n"
+        "  (the same for guidance_node and control_node)\n"
         "  scripts/run_node reentry_sim_node --params-file D/parameters.yaml -p recorder_node:=reentry_recorder",
     )
     p.add_argument("--bag", required=True, metavar="DIR", help="bag folder to create (must not exist)")

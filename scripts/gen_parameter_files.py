@@ -70,7 +70,9 @@ def parameter_file(node: str, cls: type, what: str) -> str:
 def parameters_doc() -> str:
     """docs/parameters.md: one table per node."""
     from reentry_common.node_parameters import parameter_defaults, parameter_specs
+    from reentry_common.run_facts import SHARED_BY_NODES
 
+    *first, last = [f"`{name}`" for name in SHARED_BY_NODES]
     out = [
         "# Node parameters",
         "",
@@ -79,7 +81,7 @@ def parameters_doc() -> str:
         "`config/*.yaml` defaults equal to them. Ranges reach ROS as `FloatingPointRange`/`IntegerRange`",
         "descriptors; an exclusive bound is written in `additional_constraints` and checked when a value is set.",
         "Parameters marked *dynamic* may be set while a node runs (`ros2 param set`); the others are read-only.",
-        "A run sets `scenario_file` and `gnc_step_s` to one value for every node that declares them.",
+        f"A run sets {', '.join(first)} and {last} to one value for every node that declares them.",
         "",
     ]
     for node, cls, package, what in _nodes():

@@ -21,3 +21,4 @@ control_node:
     bank_max_deg: 90.0                                                                                                                   # largest bank magnitude commanded [deg] (in [0, 180])
     bank_rate_limit_deg_s: 12.0                                                                                                          # rate limit of the signed bank command [deg/s] (in (0, 360])
     gnc_step_s: 1.0                                                                                                                      # GNC step [s]: one plant step per bank command, the controller's time step (> 0)
+    recorder_node: ''                                                                                                                    # a recorder node that must subscribe to every contract topic, matched by this node's writers, before the first step (empty: none)

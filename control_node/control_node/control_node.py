@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import sys
 
-from reentry_common.lockstep import StepOutputs, contract_outputs, when_outputs_heard
+from reentry_common.lockstep import StepOutputs, input_gate_outputs, when_outputs_heard
 from reentry_common.messages import fill_vector3_stamped, read_vector3_stamped
 from reentry_common.node_main import run_node
 from reentry_common.node_parameters import declare_node_parameters
@@ -34,7 +34,7 @@ class ControlNode(Node):
         outputs = StepOutputs(self)
         self._pub = outputs.create_publisher(self._cmd_type, cmd.name, cmd.depth)
         self._sync = StampSynchronizer(["drag", "bank"], self._on_step, on_repeat=outputs.republish)
-        when_outputs_heard(self, contract_outputs(CONTROL), self._open_inputs)
+        when_outputs_heard(self, input_gate_outputs(CONTROL, self.params.recorder_node), self._open_inputs)
 
     def _open_inputs(self):
         for name, key in (("/guidance/drag", "drag"), ("/guidance/bank", "bank")):

@@ -12,7 +12,7 @@ import math
 from dataclasses import dataclass
 
 from reentry_common.node_parameters import NodeParameters, describe
-from reentry_common.run_facts import gnc_step_parameter
+from reentry_common.run_facts import gnc_step_parameter, recorder_node_parameter
 
 __all__ = ["ControlParameters", "ControlNodeParameters"]
 
@@ -168,6 +168,7 @@ class ControlParameters(NodeParameters):
 
 @dataclass(frozen=True)
 class ControlNodeParameters(ControlParameters):
-    """The control node's parameters: the law's, and the run's GNC step (its time step)."""
+    """The control node's parameters: the law's, the run's GNC step (its time step) and the run's recorder."""
 
     gnc_step_s: float = gnc_step_parameter()
+    recorder_node: str = recorder_node_parameter()

@@ -62,3 +62,4 @@ guidance_node:
     lateral_crossrange_deadband_low_speed_km: 20.0      # the cross-range deadband at the low-speed point [km], linear in speed between the two points (>= 0)
     scenario_file: ''                                   # scenario YAML path: entry interface and target (required)
     vehicle_file: ''                                    # vehicle YAML path of the guidance's onboard model; empty: the scenario's, else the shipped IXV-like vehicle
+    recorder_node: ''                                   # a recorder node that must subscribe to every contract topic, matched by this node's writers, before the first step (empty: none)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import sys
 
 from reentry_common.atmosphere import us76
-from reentry_common.lockstep import StepOutputs, contract_outputs, when_outputs_heard
+from reentry_common.lockstep import StepOutputs, input_gate_outputs, when_outputs_heard
 from reentry_common.messages import fill_vector3_stamped, read_imu, read_odometry, set_stamp
 from reentry_common.node_main import run_node
 from reentry_common.node_parameters import declare_node_parameters
@@ -40,7 +40,7 @@ class GuidanceNode(Node):
         outputs = StepOutputs(self)
         self._pub = {name: outputs.create_publisher(cls, name, topic(name).depth) for name, cls in self._types.items()}
         self._sync = StampSynchronizer(["odom", "imu"], self._on_step, on_repeat=outputs.republish)
-        when_outputs_heard(self, contract_outputs(GUIDANCE), self._open_inputs)
+        when_outputs_heard(self, input_gate_outputs(GUIDANCE, self.params.recorder_node), self._open_inputs)
 
     def _open_inputs(self):
         for name, key, reader in (("/nav/odometry", "odom", read_odometry), ("/nav/imu", "imu", read_imu)):

@@ -12,7 +12,7 @@ import math
 from dataclasses import dataclass
 
 from reentry_common.node_parameters import describe
-from reentry_common.run_facts import scenario_file_parameter, vehicle_file_parameter
+from reentry_common.run_facts import recorder_node_parameter, scenario_file_parameter, vehicle_file_parameter
 
 from .spline_parameters import SPLINE_MODES, SplineProfileParameters
 
@@ -315,7 +315,8 @@ class GuidanceParameters(SplineProfileParameters):
 
 @dataclass(frozen=True)
 class GuidanceNodeParameters(GuidanceParameters):
-    """The guidance node's parameters: the law's, and the files of its onboard models."""
+    """The guidance node's parameters: the law's, the files of its onboard models, and the run's recorder."""
 
     scenario_file: str = scenario_file_parameter()
     vehicle_file: str = vehicle_file_parameter("the guidance's onboard model")
+    recorder_node: str = recorder_node_parameter()

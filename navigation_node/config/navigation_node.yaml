@@ -9,3 +9,4 @@ navigation_node:
     specific_force_bias_mps2: [0.0, 0.0, 0.0]  # constant accelerometer bias in base_link [m/s^2] (3 finite numbers)
     noise_seed: 0                              # seed of the noise generator [-] (a run is reproducible) (>= 0)
     latency_steps: 0                           # the outputs of step k are the measurement (errors added) of step k - latency_steps, stamped k; the first steps repeat the first measurement [GNC steps] (in [0, 10])
+    recorder_node: ''                          # a recorder node that must subscribe to every contract topic, matched by this node's writers, before the first step (empty: none)

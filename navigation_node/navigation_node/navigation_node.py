@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import sys
 
-from reentry_common.lockstep import StepOutputs, contract_outputs, when_outputs_heard
+from reentry_common.lockstep import StepOutputs, input_gate_outputs, when_outputs_heard
 from reentry_common.messages import fill_imu, fill_odometry, read_imu, read_odometry
 from reentry_common.node_main import run_node
 from reentry_common.node_parameters import declare_node_parameters
@@ -36,7 +36,7 @@ class NavigationNode(Node):
         self._odom_pub = outputs.create_publisher(self._odom_type, "/nav/odometry", topic("/nav/odometry").depth)
         self._imu_pub = outputs.create_publisher(self._imu_type, "/nav/imu", topic("/nav/imu").depth)
         self._sync = StampSynchronizer(["odom", "imu"], self._on_step, on_repeat=outputs.republish)
-        when_outputs_heard(self, contract_outputs(NAVIGATION), self._open_inputs)
+        when_outputs_heard(self, input_gate_outputs(NAVIGATION, self.params.recorder_node), self._open_inputs)
 
     def _open_inputs(self):
         for name, key, reader in (("/sim/odometry", "odom", read_odometry), ("/sim/imu", "imu", read_imu)):

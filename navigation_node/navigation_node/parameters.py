@@ -1,9 +1,11 @@
-"""Parameters of the navigation node: the errors it adds to the truth (all zero: a pass-through)."""
+"""Parameters of the navigation node: the errors it adds to the truth (all zero: a pass-through), and the run's
+recorder (its start gate)."""
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 from reentry_common.node_parameters import NodeParameters, describe
+from reentry_common.run_facts import recorder_node_parameter
 
 __all__ = ["NavigationParameters"]
 
@@ -22,6 +24,7 @@ class NavigationParameters(NodeParameters):
         0, "the outputs of step k are the measurement (errors added) of step k - latency_steps, stamped k; the "
         "first steps repeat the first measurement [GNC steps]", minimum=0, maximum=10,
         source="no latency (issue 11: a one-step latency is a dispersion)")
+    recorder_node: str = recorder_node_parameter()
 
     @property
     def sensor_errors(self) -> bool:

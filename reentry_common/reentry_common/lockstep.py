@@ -13,6 +13,14 @@ outputs, except ``/clock``: rclpy subscribes a node to it only with
 the gate holds with and without sim time. Polling runs on the steady clock:
 sim time does not move before the chain is up.
 
+With a recorder (the ``recorder_node`` parameter, set on every node of a run),
+each node also waits until its writers count that recorder on every topic it
+publishes (:func:`input_gate_outputs`; for the same reason: a sample written
+before the match is lost to the bag), and the plant until the recorder's
+subscriptions to every contract topic are in the graph
+(:func:`start_gate_outputs`). Since each node opens its inputs only then, the
+whole chain has matched the recorder before the plant's first step.
+
 A message lost later (any middleware) is recovered by :class:`StepOutputs`:
 the plant sends step k's state again after a short interval, and a node that
 receives a step it has already processed (the stamp synchroniser's
@@ -26,8 +34,8 @@ from typing import Callable
 from .ros import clock as ros_clock
 from .topics import TOPICS
 
-__all__ = ["CLOCK", "StepOutputs", "contract_outputs", "missing_subscribers", "start_gate_outputs",
-           "when_outputs_heard"]
+__all__ = ["CLOCK", "StepOutputs", "contract_outputs", "input_gate_outputs", "missing_subscribers",
+           "start_gate_outputs", "when_outputs_heard"]
 
 CLOCK = "/clock"
 
@@ -46,9 +54,20 @@ def start_gate_outputs(node_name: str, recorder_node: str = "") -> dict[str, tup
     return outputs
 
 
+def input_gate_outputs(node_name: str, recorder_node: str = "") -> dict[str, tuple[str, ...]]:
+    """What a data-driven node waits for before it opens its inputs: its contract outputs, and with
+    ``recorder_node`` that recorder on every topic the node publishes (contract subscribers or not)."""
+    outputs = contract_outputs(node_name)
+    if recorder_node:
+        for t in TOPICS:
+            if t.publisher == node_name:
+                outputs[t.name] = tuple(outputs.get(t.name, ())) + (recorder_node,)
+    return outputs
+
+
 def missing_subscribers(node, outputs: dict[str, tuple[str, ...]]) -> list[str]:
-    """'topic <- node' for every contract subscriber not in the graph, and 'topic: writer matched k of n'
-    where the node's own writer counts fewer subscriptions than the contract names."""
+    """'topic <- node' for every subscriber of ``outputs`` not in the graph, and 'topic: writer matched k of n'
+    where the node's own writer counts fewer subscriptions than ``outputs`` names."""
     missing = []
     writers: dict[str, list] = {}
     for pub in node.publishers:

@@ -17,8 +17,9 @@ Launch arguments:
   on the ``/clock`` the plant publishes; the plant is the clock source and never uses sim time.
 * ``record`` (default ``false``): also run ``ros2 bag record -s mcap`` on the contract topics
   (``reentry_common.topics``) into ``bag`` (default: a time-stamped folder in the current
-  directory); the plant is then given ``recorder_node:=rosbag2_recorder`` and publishes step 0
-  only once the recorder subscribes to every contract topic, so the bag starts at t = 0.
+  directory); every node is then given ``recorder_node:=rosbag2_recorder``: each opens its inputs
+  only once its writers have matched the recorder, and the plant publishes step 0 only once the
+  recorder also subscribes to every contract topic, so the bag starts at t = 0.
 
 Each node reads its installed defaults, ``share/<package>/config/<package>.yaml``. The run ends
 when the plant exits (the flight reached a stop condition, or a lockstep timeout): that shuts the
@@ -80,16 +81,15 @@ def _launch_setup(context, *args, **kwargs):
         return Node(package=name, executable=name, name=name, output='screen', emulate_tty=True,
                     parameters=[_default_parameters(name), *extra, parameters])
 
+    # Every node waits until its writers have matched the recorder, the plant (step 0) also until the
+    # recorder subscribes to every contract topic.
+    recorder = {'recorder_node': ParameterValue(BAG_RECORDER, value_type=str)} if _flag(context, 'record') else {}
     flight_software = [
-        node(NAVIGATION, {'use_sim_time': use_sim_time}),
-        node(GUIDANCE, {**files, 'use_sim_time': use_sim_time}),
-        node(CONTROL, {'use_sim_time': use_sim_time}),
+        node(NAVIGATION, {'use_sim_time': use_sim_time, **recorder}),
+        node(GUIDANCE, {**files, 'use_sim_time': use_sim_time, **recorder}),
+        node(CONTROL, {'use_sim_time': use_sim_time, **recorder}),
     ]
-    plant_parameters = {**files, 'use_sim_time': False}
-    if _flag(context, 'record'):
-        # The plant publishes step 0 only once the recorder subscribes to every contract topic.
-        plant_parameters['recorder_node'] = ParameterValue(BAG_RECORDER, value_type=str)
-    plant = node(PLANT, plant_parameters)
+    plant = node(PLANT, {**files, 'use_sim_time': False, **recorder})
 
     def plant_exited(event, context):
         return [LogInfo(msg=f'{PLANT} exited with status {event.returncode}: shutting the SIL down'),

@@ -16,7 +16,7 @@ reentry_sim_node:
     max_time_s: 6000.0                       # stop at this flight time [s] (> 0)
     radiative_heating: false                 # add the Tauber-Sutton radiative heat flux (relevant above 9 km/s) [bool]
     corridor_warn_margin: 0.1                # corridor WARN when less than this fraction of a limit is left [-] (in [0, 1))
-    recorder_node: ''                        # a recorder node that must subscribe to every contract topic before the first step (empty: none)
+    recorder_node: ''                        # a recorder node that must subscribe to every contract topic, matched by this node's writers, before the first step (empty: none)
     progress_interval_s: 100.0               # log altitude, speed and Mach every this many seconds of sim time [s] (0: never) (>= 0)
     entry_flight_path_angle_offset_deg: 0.0  # added to the scenario's entry flight-path angle, for the plant only (the guidance flies the nominal scenario) [deg] (in [-90, 90])
     entry_speed_offset_mps: 0.0              # added to the scenario's Earth-relative entry speed, for the plant only [m/s] (in [-20000, 20000])

@@ -4,7 +4,12 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 from reentry_common.node_parameters import NodeParameters, describe, parameter_defaults
-from reentry_common.run_facts import gnc_step_parameter, scenario_file_parameter, vehicle_file_parameter
+from reentry_common.run_facts import (
+    gnc_step_parameter,
+    recorder_node_parameter,
+    scenario_file_parameter,
+    vehicle_file_parameter,
+)
 
 __all__ = ["SimNodeParameters", "TRUTH_DISPERSION_PARAMETERS"]
 
@@ -42,8 +47,7 @@ class SimNodeParameters(NodeParameters):
     corridor_warn_margin: float = describe(
         0.1, "corridor WARN when less than this fraction of a limit is left [-]", minimum=0.0, maximum=1.0,
         exclusive_maximum=True, read_only=False)
-    recorder_node: str = describe(
-        "", "a recorder node that must subscribe to every contract topic before the first step (empty: none)")
+    recorder_node: str = recorder_node_parameter()
     progress_interval_s: float = describe(
         100.0, "log altitude, speed and Mach every this many seconds of sim time [s] (0: never)", minimum=0.0,
         read_only=False)

@@ -223,6 +223,7 @@ def test_starts_the_four_contract_nodes_with_their_installed_yaml(described):
             assert last["scenario_file"].value == SCENARIO and last["scenario_file"].value_type is str
         else:
             assert "scenario_file" not in last
+        assert "recorder_node" not in last
     assert not [a for a in actions if type(a) is ExecuteProcess]  # no recorder unless record:=true
 
 
@@ -249,7 +250,7 @@ def test_plant_exit_shuts_the_launch_down(described):
 
 
 def test_record_runs_ros2_bag_record_on_every_contract_topic(described):
-    """record:=true: `ros2 bag record -s mcap -o BAG --topics <every contract topic>`, and the plant waits for it."""
+    """record:=true: `ros2 bag record -s mcap -o BAG --topics <every contract topic>`, and every node waits for it."""
     _, setup = described
     actions, _ = _actions(setup, record="true", bag="/tmp/ixv_bag")
     (bag,) = [a for a in actions if type(a) is ExecuteProcess]
@@ -257,11 +258,9 @@ def test_record_runs_ros2_bag_record_on_every_contract_topic(described):
     assert bag.cmd[bag.cmd.index("-o") + 1] == "/tmp/ixv_bag"
     topics = bag.cmd[bag.cmd.index("--topics") + 1:]
     assert topics == [t.name for t in TOPICS]
-    plant = next(a for a in actions if isinstance(a, Node) and a.name == PLANT)
-    assert plant.parameters[-1]["recorder_node"].value == "rosbag2_recorder"
-    for name in (NAVIGATION, GUIDANCE, CONTROL):
+    for name in (PLANT, NAVIGATION, GUIDANCE, CONTROL):
         node = next(a for a in actions if isinstance(a, Node) and a.name == name)
-        assert "recorder_node" not in node.parameters[-1]
+        assert node.parameters[-1]["recorder_node"].value == "rosbag2_recorder", name
 
 
 @pytest.mark.parametrize("argument", ["params_file", "scenario"])

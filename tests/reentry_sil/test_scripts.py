@@ -111,10 +111,11 @@ def ixv(repo):
     return prepare_mission(repo / "scenarios" / "ixv_nominal.yaml", None, {})
 
 
-def _params(ixv, tmp_path, **plant):
+def _params(ixv, tmp_path, recorder_node="", **plant):
+    """The run's parameter file: ``plant`` overrides on the plant, ``recorder_node`` on every node (their gates)."""
     from reentry_sil.runs.run_parameters import write_parameters_file
 
-    params = {node: dict(values) for node, values in ixv.params.items()}
+    params = {node: {**values, "recorder_node": recorder_node} for node, values in ixv.params.items()}
     params[PLANT].update(plant)
     return write_parameters_file(params, tmp_path / "parameters.yaml")
 

@@ -234,7 +234,8 @@ def _parameters(rec: _Recording, bag: Path, workdir: Path, params_files: list[Pa
                           "scenario_file parameter")
     vehicle = (write_attachment(rec.attachments, VEHICLE_ATTACHMENT, workdir / "vehicle.yaml")
                or recorded.get(GUIDANCE, {}).get("vehicle_file", "") or None)
-    fixed = {node: {k: v for k, v in values.items() if k not in ("scenario_file", "vehicle_file")}
+    # the re-run has no recorder: a recorded recorder_node would hold the node's start gate closed
+    fixed = {node: {k: v for k, v in values.items() if k not in ("scenario_file", "vehicle_file", "recorder_node")}
              for node, values in recorded.items()}
     params = run_parameters(Path(scenario), Path(vehicle) if vehicle else None, overrides, fixed=fixed)
     return write_parameters_file(params, workdir / "parameters.yaml")

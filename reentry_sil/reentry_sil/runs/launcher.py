@@ -129,8 +129,8 @@ def run_processes(
         env["PYTHONUNBUFFERED"] = "1"
         ros_args = ["--ros-args", "--params-file", str(parameters_file)]
         try:
-            node_args = ros_args
-            if bag_dir is not None:
+            recorded = bag_dir is not None
+            if recorded:
                 info_file = logs_dir / "run_info.yaml"
                 info_file.write_text(yaml.safe_dump(run_info or {}, sort_keys=True))
                 files = [str(Path(p).resolve()) for p in (attachments or {}).values()]
@@ -146,9 +146,10 @@ def run_processes(
                         niceness=RECORDER_NICENESS,
                     )
                 )
-                # The plant starts flying once the recorder hears every topic (and the chain is up).
-                node_args = ros_args + ["-p", f"{PLANT}:recorder_node:={RECORDER}"]
             for name, module in NODE_MODULES.items():
+                # With a recorder, every node opens its inputs (the plant: flies) only once its writers have matched
+                # it, the plant also once it subscribes to every topic: the bag holds every step from step 0.
+                node_args = ros_args + (["-p", f"{name}:recorder_node:={RECORDER}"] if recorded else [])
                 children.append(_spawn(name, [sys.executable, "-m", module, *node_args], env, logs_dir))
             plant = children[-1]
             echoed = 0

@@ -1,7 +1,8 @@
 """The lockstep start gate and recovery on the runtime (issue 15 items 1 and 4): the chain flies with and
 without use_sim_time; the gate waits until each writer counts its subscribers, not only until the graph
-shows them; a message lost anywhere in the chain is sent again and the flight ends in the same state as an
-undisturbed one. In-process runs on the rclpy_compat bus, each on its own context and domain id."""
+shows them, and with recorder_node set until the writers count the recorder too; a message lost anywhere in
+the chain is sent again and the flight ends in the same state as an undisturbed one. In-process runs on the
+rclpy_compat bus, each on its own context and domain id."""
 from __future__ import annotations
 
 import math
@@ -122,3 +123,58 @@ def test_the_gate_waits_for_the_writer_to_count_its_subscribers(repo, tmp_path, 
     plant = _fly(_params(repo, tmp_path), watch=watch)
     assert plant.exit_code == 0, plant.failure
     assert early and set(early) == {0}
+
+
+def _spin_until(executor, condition, seconds):
+    deadline = time.monotonic() + seconds
+    while not condition() and time.monotonic() < deadline:
+        executor.spin_once(timeout_sec=0.02)
+    return condition()
+
+
+@pytest.mark.parametrize("node_name", [NAVIGATION, GUIDANCE, CONTROL])
+def test_a_node_opens_its_inputs_only_once_its_writers_matched_the_recorder(repo, tmp_path, node_name):
+    """recorder_node set (a run sets it on every node): with its contract subscribers all up, a node still takes
+    no input until the recorder subscribes to every topic it publishes (its writers then count it). Without that,
+    its first samples could go out before its writers matched the recorder, lost to the bag."""
+    from control_node.control_node import ControlNode
+    from guidance_node.guidance_node import GuidanceNode
+    from navigation_node.navigation_node import NavigationNode
+    from reentry_common.lockstep import CLOCK, contract_outputs
+    from reentry_common.ros import Node, executors, message_type, rclpy
+    from reentry_common.topics import TOPICS, topic
+
+    cls = {NAVIGATION: NavigationNode, GUIDANCE: GuidanceNode, CONTROL: ControlNode}[node_name]
+    params = _params(repo, tmp_path, recorder_node="reentry_recorder")  # a run fact: every node gets it
+    assert yaml.safe_load(params.read_text())[node_name]["ros__parameters"]["recorder_node"] == "reentry_recorder"
+    inputs = {t.name for t in TOPICS if node_name in t.subscribers and t.name != CLOCK}
+
+    def subscribe(name, topics):
+        n = Node(name)
+        for t in topics:
+            n.create_subscription(message_type(topic(t).type), t, lambda msg: None, 10)
+        return n
+
+    rclpy.init(args=["t", "--ros-args", "--params-file", str(params)])
+    nodes = []
+    try:
+        wanted = contract_outputs(node_name)
+        for stand_in in sorted({s for subs in wanted.values() for s in subs}):  # the contract's subscribers
+            nodes.append(subscribe(stand_in, [t for t, subs in wanted.items() if stand_in in subs]))
+        node = cls()
+        nodes.append(node)
+        executor = executors.SingleThreadedExecutor()
+        for n in nodes:
+            executor.add_node(n)
+
+        def opened():
+            return {s.topic_name for s in node.subscriptions} & inputs
+
+        assert not _spin_until(executor, opened, 0.5)  # the gate polls every 20 ms: it had 25 chances
+        nodes.append(subscribe("reentry_recorder", [t.name for t in TOPICS if t.publisher == node_name]))
+        executor.add_node(nodes[-1])
+        assert _spin_until(executor, lambda: opened() == inputs, 10.0), opened()
+    finally:
+        for n in reversed(nodes):
+            n.destroy_node()
+        rclpy.try_shutdown()

@@ -78,12 +78,14 @@ def test_descriptions_reach_the_ros_descriptors(repo, tmp_path):
 
 def test_run_facts_are_one_value_for_every_node(repo):
     """The GNC step set on the plant is the controller's time step too; the scenario is the plant's and the
-    guidance's."""
+    guidance's; the recorder the start gate waits for is every node's."""
     from reentry_sil.runs.run_parameters import run_parameters
 
-    params = run_parameters(repo / "scenarios/ixv_nominal.yaml", None, {PLANT: {"gnc_step_s": 0.5}})
+    params = run_parameters(repo / "scenarios/ixv_nominal.yaml", None,
+                            {PLANT: {"gnc_step_s": 0.5, "recorder_node": "reentry_recorder"}})
     assert params[PLANT]["gnc_step_s"] == params[CONTROL]["gnc_step_s"] == 0.5
     assert params[PLANT]["scenario_file"] == params[GUIDANCE]["scenario_file"]
+    assert {values["recorder_node"] for values in params.values()} == {"reentry_recorder"}
 
 
 def test_a_plant_vehicle_override_leaves_the_guidance_on_its_own(repo):
