@@ -23,7 +23,7 @@ guidance_node:
     spline_connection_step_max_mps2: 0.05               # connection phase: largest change of a known term per step [m/s^2] (> 0)
     spline_straight_line_gain: 0.5                      # straight-line phase: constant gain on the range error [-] (in (0, 1])
     spline_straight_line_range_error_max_m: 20000.0     # straight-line phase: saturation of the range error used per step [m] (> 0)
-    spline_straight_line_step_max_mps2: 0.02            # straight-line phase: largest change of a known term per step [m/s^2] (> 0)
+    spline_straight_line_step_max_mps2: 0.1             # straight-line phase: largest change of a known term per step [m/s^2] (> 0)
     spline_heat_load_margin: 0.0                        # heat-load check: the predicted heat load is held this fraction below the vehicle's heat-load limit (limits.heat_load_jpm2; no limit, no check) [-] (in [0, 0.5])
     spline_transition_gain: 1.0                         # transition phase: constant gain on the range error [-] (in (0, 1])
     spline_transition_slope_step_max: 2.0e-08           # transition phase: largest change of the slope c per step [1/m] (> 0)

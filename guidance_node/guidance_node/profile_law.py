@@ -67,10 +67,10 @@ class ProfileLaw(ABC):
         """Aim the rest of the profile at this terminal drag (same terminal energy): the nominal one scaled by
         the sensed-over-modelled drag ratio (:class:`~guidance_node.entry_guidance.EntryGuidance`)."""
 
-    def planning_range_error(self, range_error_m: float) -> float:
-        """The pre-entry sweep's score after the handover step whose range error (before correction)
-        was ``range_error_m``; the least |score| is kept. By default that error itself (thesis 3.1)."""
-        return range_error_m
+    #: how the pre-entry sweep scores a bank: False, the range error of the initial profile at the end of
+    #: pre-entry (thesis 3.1); True, the range error of the whole flight that follows the profile as
+    #: corrected at the first closed-loop step, without further correction (thesis 4.5 stage 2)
+    planned_by_whole_flight: bool = False
 
     @abstractmethod
     def status_values(self) -> tuple[tuple[str, float], ...]:

@@ -101,8 +101,10 @@ class SplineProfileParameters(NodeParameters):
         20_000.0, "straight-line phase: saturation of the range error used per step [m]",
         'thesis Fig. 96 (values lost), tuned')
     spline_straight_line_step_max_mps2: float = _positive(
-        0.02, "straight-line phase: largest change of a known term per step [m/s^2]",
-        'thesis Fig. 96 (values lost), tuned')
+        0.1, "straight-line phase: largest change of a known term per step [m/s^2]",
+        'thesis Fig. 96 (values lost), tuned (issue 13): at 0.02 the shallow modes, whose straight line rests on '
+        'the lower limitation, ended 12-17 km off on 4 of 28 swept entries (the correction too slow for the '
+        'tracking error); at 0.1 three of them within 5 km')
     spline_heat_load_margin: float = describe(
         0.0, "heat-load check: the predicted heat load is held this fraction below the vehicle's heat-load limit "
         "(limits.heat_load_jpm2; no limit, no check) [-]", minimum=0.0, maximum=0.5,

@@ -69,6 +69,7 @@ _NODE4_FLOOR = 1.001  # node 4 stays above the terminal drag by this factor (c >
 _SPEED_KEYS = tuple(f"node_{i + 1:02d}_speed_mps" for i in range(NODE_COUNT))
 _DRAG_KEYS = tuple(f"node_{i + 1:02d}_drag_mps2" for i in range(NODE_COUNT) if i not in (1, 2))  # 2-3: energy law
 _MIN, _MAX = np.minimum.reduce, np.maximum.reduce
+_TRANSLATION_TOLERANCE_M = 50.0  # the handover translation stops this close to the range to go
 _HEAT_LOAD_ITERATIONS = 6  # Newton steps of the heat-load translation (converges in 2-3)
 _HEAT_LOAD_TOLERANCE = 1e-4  # of the limit
 _HEAT_LOAD_KEYS = ("heat_load_limit_jpm2", "heat_load_flown_jpm2", "heat_load_predicted_jpm2",
@@ -153,6 +154,7 @@ class SplineProfileLaw(ProfileLaw):
     """The custom spline profile (module docstring), in the mode ``params.spline_mode``."""
 
     first_phase = Phase.HEAT_FLUX_PEAK
+    planned_by_whole_flight = True  # the translation zeroes nearly every bank's score at the handover
 
     def __init__(self, params: GuidanceParameters, model: GuidanceModel, target: GuidanceTarget):
         self.params = params
@@ -407,30 +409,65 @@ class SplineProfileLaw(ProfileLaw):
             share = float(per[list(intervals)].sum()) / r
             dr = share * gain * clamp(range_to_go - r, -err_max, err_max)
             lo, hi = self._bounds(u, speed)
-            step = clamp(clamp(dr / sens, -step_max, step_max), lo, hi)
+            wanted = clamp(dr / sens, -step_max, step_max)
+            step = clamp(wanted, lo, hi)
             if step != 0.0:
                 self.d = self.d + step * u
+            if step != wanted and np.count_nonzero(u) > 1:
+                self._toward_limitation(u, (wanted - step) * sens, speed, part, step_max)
+
+    def _toward_limitation(self, u: np.ndarray, dr: float, speed: float, part, step_max: float) -> None:
+        """The rest ``dr`` of a rigid group's range change that a limitation blocked: the group's nodes move
+        toward the limitation on that side, each in proportion to its distance to it (a node on it stays), no
+        node by more than ``step_max``; only the nodes whose move changes the range the right way (with
+        not-a-knot splines a node can act against its neighbours: raising node 9 bends the connection down)."""
+        _, _, grad = self._range(self.d, speed, part)
+        limit = self.limits.lower_at(self.speeds) if dr > 0.0 else self.limits.upper_at(self.speeds)
+        w = limit - self.d
+        w = np.where((u != 0.0) & (grad * w * dr > 0.0), w, 0.0)
+        sens, reach = float(grad @ w), float(np.max(np.abs(w)))
+        if not abs(sens) > 0.0 or not reach > 0.0:
+            return
+        lo, hi = self._bounds(w, speed)
+        step = clamp(clamp(dr / sens, 0.0, min(1.0, step_max / reach)), lo, hi)
+        if step > 0.0:
+            self.d = self.d + step * w
 
     def _translate(self, speed: float, range_to_go: float) -> None:
-        """Stage 1 of thesis 4.5: the straight-line nodes 4-10 shifted rigidly to zero the range error.
+        """Stage 1 of thesis 4.5: the straight-line nodes 4-10 shifted rigidly to zero the range error; then,
+        if they reach a limitation first, the rest of the error by moving nodes toward the limitation on the
+        side that removes it, each node in proportion to its distance to it (so they reach it together; a
+        node on it stays): the heat-flux-peak nodes 11-13, then, if a limitation still stops them (a curve
+        resting on it at node 10, the shallow modes), nodes 4-13 together.
 
         The thesis shifts nodes 4-9 before flight (by simulation, the transition rebuilt to the new
         node 4); here at the first closed-loop step, by Newton on the predicted range (node 10 moves
-        with them, so the connection keeps its shape). The heat-flux peak is left to its correction.
+        with them, so the connection keeps its shape). A far-from-ceiling profile and a far target leave
+        1000 km or more after stage 1, which the heat-flux-peak correction used to chase into a skip.
         """
-        u = direction({n: 1.0 for n in range(4, 11)})
+        part = self.quadrature.partial(min(speed, self.speeds[13]))
+        self._newton_along(direction({n: 1.0 for n in range(4, 11)}), speed, range_to_go, part)
+        for first in (10, 3):  # node 11 (index 10) to 13, then node 4 to 13
+            r = self._range(self.d, speed, part)[0]
+            if abs(range_to_go - r) < _TRANSLATION_TOLERANCE_M:
+                break
+            limit = self.limits.lower_at(self.speeds) if range_to_go > r else self.limits.upper_at(self.speeds)
+            u = np.zeros(NODE_COUNT)
+            u[first:13] = limit[first:13] - self.d[first:13]
+            self._newton_along(u, speed, range_to_go, part)
+
+    def _newton_along(self, u: np.ndarray, speed: float, range_to_go: float, part) -> float:
+        """Move the nodes along u, within the limitations, by Newton on the predicted range; the shift."""
         lo, hi = self._bounds(u, speed)
         base, shift = self.d.copy(), 0.0
-        part = self.quadrature.partial(min(speed, self.speeds[13]))
         for _ in range(self.params.spline_translate_iterations):
             r, _, grad = self._range(base + shift * u, speed, part)
             sens = float(grad @ u)
-            if abs(range_to_go - r) < 50.0 or not sens < 0.0:
+            if abs(range_to_go - r) < _TRANSLATION_TOLERANCE_M or not abs(sens) > 0.0:
                 break
             shift = clamp(shift + (range_to_go - r) / sens, lo, hi)
         self.d = base + shift * u
-        self.translation_mps2 = shift
-        self.translation_residual_m = range_to_go - self._range(self.d, speed, part)[0]
+        return shift
 
     # --- heat load (thesis L3188-L3198; the models in spline_heat_load) -------------------------
     def _integrate_heat_load(self, nav: NavigationState) -> None:
@@ -500,13 +537,6 @@ class SplineProfileLaw(ProfileLaw):
         self.heat_load_predicted = flown + q
 
     _heat_load_direction = direction({n: 1.0 for n in range(4, 15)})
-
-    def planning_range_error(self, range_error_m: float) -> float:
-        """The pre-entry sweep's score of this bank (thesis 4.5 stage 2): the range error left after the
-        translation, plus 1 % of the error before it (prefer the profile closest to the mode's design)."""
-        if not self._translated:
-            return range_error_m
-        return abs(self.translation_residual_m) + 0.01 * abs(range_error_m)
 
     def _slope_max(self, speed: float) -> float:
         p = self.params

@@ -220,3 +220,45 @@ def test_kept_rows_after_moving_node_14_equal_rows_built_afresh(model):
     for lo, hi in ((v[3] - 50.0, v[3]), (v[3], v[4]), (v[8], v[9]), (v[9], v[10]), (v[10], v[12]), (v[3], v[13])):
         x = np.linspace(lo, hi, 9)
         assert np.array_equal(fresh.rows_ascending(x), fresh.rows(x))
+
+
+@pytest.mark.parametrize("mode, range_to_go_km, heat_flux_peak_only", [
+    ("far_from_ceiling", 3600.0, True),  # high profile, far target: nodes 11-13 down
+    ("far_from_dynamic_pressure", 2300.0, True),  # near target: nodes 11-13 up
+    ("far_from_dynamic_pressure", 4500.0, False),  # node 10 on the lower limitation: nodes 4-13 down
+])
+def test_handover_translation_reaches_the_range_to_go_past_the_straight_line_limits(model, mode, range_to_go_km,
+                                                                                    heat_flux_peak_only):
+    """Thesis 4.5 stage 1 moves the straight-line nodes 4-10 rigidly; where they reach a limitation first, the
+    heat-flux-peak nodes 11-13 follow, each the same fraction of its distance to the limitation on that side,
+    then (if a limitation still stops them) nodes 4-13. Checked: the predicted range equals the range to go
+    (Newton's 50 m), the straight line touches its limitation, nodes 11-13 moved by one common fraction when
+    they alone had to move, and the profile does not leave its limitations (where a mode's splines overshoot
+    them between nodes, it goes no farther out)."""
+    from guidance_node.drag_model import specific_energy_jpkg
+    from guidance_node.navigation_state import NavigationState
+    from reentry_common.topics import GuidancePhase as Phase
+
+    law = law_for(model, mode)
+    nav = NavigationState(270.0, 0.0, 0.0, 79_800.0, 7425.0, math.radians(-0.5), 0.0, 1.48, 480.0)
+    energy = specific_energy_jpkg(nav.speed_mps, nav.altitude_m)
+    law.prepare(Phase.PRE_ENTRY, Phase.HEAT_FLUX_PEAK, nav, energy)
+    before = law.d.copy()
+    farther = range_to_go_km * 1000.0 > law.predict_range(nav.speed_mps, energy)
+    law.correct(Phase.HEAT_FLUX_PEAK, nav.speed_mps, energy, range_to_go_km * 1000.0)
+    assert law.predict_range(nav.speed_mps, energy) == pytest.approx(range_to_go_km * 1000.0, abs=50.0)
+    v = law.speeds
+    x = np.linspace(v[3], v[9], 400)
+    straight = law.basis.rows(x) @ law.d
+    side = law.limits.lower_at(x) if farther else law.limits.upper_at(x)
+    assert np.min(np.abs(straight - side)) < 1e-3
+    if heat_flux_peak_only:
+        limit = law.limits.lower_at(v[10:13]) if farther else law.limits.upper_at(v[10:13])
+        fraction = (law.d[10:13] - before[10:13]) / (limit - before[10:13])
+        assert 0.0 < fraction[0] <= 1.0
+        np.testing.assert_allclose(fraction, fraction[0], rtol=1e-9)
+    x = np.linspace(v[3], v[13], 800)
+    lo, hi = law.limits.lower_at(x), law.limits.upper_at(x)
+    old, new = law.basis.rows(x) @ before, law.basis.rows(x) @ law.d  # the mode's own overshoot may lie outside
+    tol = 1e-3  # the limitations are enforced on the corridor's speed grid (10 m/s), the spline bends between
+    assert np.all(new >= np.minimum(lo, old) - tol) and np.all(new <= np.maximum(hi, old) + tol)

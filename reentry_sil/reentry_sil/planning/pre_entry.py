@@ -24,7 +24,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from reentry_sil.runs.direct_loop import FlightSetup, fly_closed_loop
+from reentry_sil.runs.direct_loop import FlightSetup, fly_closed_loop, fly_pre_entry
 
 __all__ = ["SweepCandidate", "PreEntryPlan", "plan_pre_entry_bank"]
 
@@ -55,14 +55,17 @@ def plan_pre_entry_bank(setup: FlightSetup) -> PreEntryPlan:
     setup = setup.on_the_ground()
     candidates = []
     for bank in setup.nodes.guidance.pre_entry_sweep_rad():
-        r = fly_closed_loop(setup, pre_entry_bank_rad=bank, stop_at_handover=True)
-        climbed = any(p.flight_path_angle_rad > 0.0 for p in r.points)
-        if r.handover is None:
+        state = fly_pre_entry(setup, bank)
+        climbed = any(p.flight_path_angle_rad > 0.0 for p in state.points)
+        if state.handover is None:
             candidates.append(SweepCandidate(bank, math.nan, math.nan, math.nan, climbed))
-        else:
-            score = r.guidance_object.law.planning_range_error(r.handover.range_error_m)
-            candidates.append(SweepCandidate(bank, score, r.points[-1].speed_mps,
-                                             r.points[-1].time_s, climbed))
+            continue
+        end = state.points[-1]
+        score = state.handover.range_error_m
+        if state.guidance.law.planned_by_whole_flight and not climbed:
+            state.guidance.range_correction = False
+            score = _whole_flight_range_error_m(setup, fly_closed_loop(setup, start=state))
+        candidates.append(SweepCandidate(bank, score, end.speed_mps, end.time_s, climbed))
     valid = [c for c in candidates if math.isfinite(c.range_error_m) and not c.climbed]
     if not valid:
         raise RuntimeError("no pre-entry bank of the sweep reaches the end of pre-entry without climbing")
@@ -73,6 +76,13 @@ def plan_pre_entry_bank(setup: FlightSetup) -> PreEntryPlan:
     if gentlest is not best and _flown_to_spec(setup, gentlest.bank_rad):
         best = gentlest
     return PreEntryPlan(best.bank_rad, tuple(candidates))
+
+
+def _whole_flight_range_error_m(setup: FlightSetup, result) -> float:
+    """Desired less flown range of a whole flight (the sign of R_togo - R_pred: positive, short)."""
+    from reentry_sil.reports.report import closed_loop_terminal
+
+    return -1000.0 * closed_loop_terminal(setup, result)["errors"]["range_km"]
 
 
 def _flown_to_spec(setup: FlightSetup, bank_rad: float) -> bool:

@@ -113,3 +113,28 @@ def test_closed_loop_is_deterministic(repo, vehicle):
     b = _fly(repo, "ixv_nominal", vehicle)[1]
     assert [p.bank_rad for p in a.points] == [p.bank_rad for p in b.points]
     assert a.points[-1] == b.points[-1]
+
+
+def test_spline_pre_entry_sweep_scores_each_bank_by_its_uncorrected_whole_flight(repo):
+    """Thesis 4.5 stage 2: with the spline profile each bank's score is the desired less the flown range of a
+    whole flight that follows the profile as built at the handover (translated to the range to go) with no
+    further correction. Checked on two banks against the great-circle range that flight covers from the entry
+    point, computed here, and the profile it follows: unchanged from the handover to the transition."""
+    from reentry_common.earth import great_circle_range_m
+    from reentry_sil.runs.direct_loop import fly_pre_entry
+
+    setup = FlightSetup.from_files(repo / "scenarios" / "ixv_nominal.yaml",
+                                   overrides={"guidance_node": {"profile": "spline"}})
+    plan = plan_pre_entry_bank(setup)
+    flown = [c for c in plan.candidates if not c.climbed]
+    assert len(flown) >= 2
+    eip = setup.scenario.eip
+    for c in (flown[0], flown[-1]):
+        state = fly_pre_entry(setup.on_the_ground(), c.bank_rad)
+        state.guidance.range_correction = False
+        r = fly_closed_loop(setup.on_the_ground(), start=state)
+        last = r.points[-1]
+        covered = great_circle_range_m(eip.latitude_rad, eip.longitude_rad, last.latitude_rad, last.longitude_rad)
+        assert c.range_error_m == pytest.approx(setup.scenario.range_to_target_m - covered, abs=1.0)
+        followed = {o.profile.drags_mps2[3:] for o in r.guidance if o.phase.value not in ("pre_entry", "transition")}
+        assert len(followed) == 1
