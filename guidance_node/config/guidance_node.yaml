@@ -58,6 +58,7 @@ guidance_node:
     lateral_deadband_low_speed_deg: 4.0                 # heading-error deadband of the bank reversals at the low-speed point [deg] (> 0)
     lateral_deadband_low_speed_mps: 1000.0              # speed of the low-speed deadband point (deadband held below it) [m/s] (> 0)
     lateral_reversal_min_speed_mps: 600.0               # no bank reversal below this speed [m/s] (>= 0)
+    lateral_reversals_max: 10                           # at most this many bank reversals per flight; after the last one the bank sign is held [-] (>= 1)
     lateral_crossrange_deadband_high_speed_km: 150.0    # also reverse when the cross-range the heading error would leave at the target exceeds this at the high-speed point [km] (0: heading deadband only) (>= 0)
     lateral_crossrange_deadband_low_speed_km: 20.0      # the cross-range deadband at the low-speed point [km], linear in speed between the two points (>= 0)
     scenario_file: ''                                   # scenario YAML path: entry interface and target (required)

@@ -103,9 +103,6 @@ class EntryGuidance:
         self.lateral = LateralGuidance(params)
         self.phase = Phase.PRE_ENTRY
         self.law = make_profile_law(params, model, target)
-        # False: after the first closed-loop step (the initial profile's correction: the spline's translation)
-        # the profile is only followed, not corrected (the pre-entry sweep's whole flights, thesis 4.5 stage 2)
-        self.range_correction = True
         self.drag_ratio = 1.0  # sensed over modelled drag, low-pass filtered after pre-entry
         self._ratio_time_s: float | None = None  # the time of its last update
         self._terminal_drag: float | None = None  # the nominal terminal drag, kept at the first step after pre-entry
@@ -167,7 +164,7 @@ class EntryGuidance:
             self._adapt_terminal_drag(nav)
         predicted = law.predict_range(speed, energy)
         range_error = range_to_go - predicted
-        if phase != Phase.PRE_ENTRY and (self.range_correction or previous == Phase.PRE_ENTRY):
+        if phase != Phase.PRE_ENTRY:
             law.correct(phase, speed, energy, range_to_go)
         drag_ref = law.evaluate(phase, speed, energy)
 

@@ -10,7 +10,8 @@ wings level.
 
 The deadband is linear in speed between two points and held outside them, wide at high speed
 where cross-range capability is large and narrow at the end (the Shuttle's 17.5 deg narrowing to
-10 deg, tightened for the IXV's lower L/D). Reversals are inhibited below a minimum speed.
+10 deg, tightened for the IXV's lower L/D). Reversals are inhibited below a minimum speed and after
+``lateral_reversals_max`` of them.
 """
 from __future__ import annotations
 
@@ -74,7 +75,8 @@ class LateralGuidance:
         if self.sign is None:
             self.sign = -1.0 if heading_error > 0.0 else 1.0
             return self.sign, False
-        if (speed_mps >= self.params.lateral_reversal_min_speed_mps and self.sign * heading_error > 0.0
+        if (self.reversals < self.params.lateral_reversals_max
+                and speed_mps >= self.params.lateral_reversal_min_speed_mps and self.sign * heading_error > 0.0
                 and self._outside(speed_mps, heading_error, range_to_go_m)):
             self.sign = -self.sign
             self.reversals += 1

@@ -57,7 +57,8 @@ class GuidanceParameters(SplineProfileParameters):
         lateral_deadband_high_speed_deg at lateral_deadband_high_speed_mps and
         lateral_deadband_low_speed_deg at lateral_deadband_low_speed_mps: heading-error deadband,
             linear in speed between the two points and held outside them.
-        lateral_reversal_min_speed_mps: no reversal below this speed.
+        lateral_reversal_min_speed_mps: no reversal below this speed; lateral_reversals_max: the bound
+        on their number.
     """
 
     profile: str = describe(
@@ -264,6 +265,13 @@ class GuidanceParameters(SplineProfileParameters):
     )
     lateral_reversal_min_speed_mps: float = describe(
         600.0, "no bank reversal below this speed [m/s]", minimum=0.0, source='design note 2.10'
+    )
+    lateral_reversals_max: int = describe(
+        10, "at most this many bank reversals per flight; after the last one the bank sign is held [-]",
+        minimum=1,
+        source="this project (issue 13): every reversal costs cross-range authority and, on a vehicle, RCS "
+        "propellant; 4.7 per flight on average, at most 7, over the Shuttle-style and spline campaigns, "
+        "so the bound guards against a chattering sign without acting on those flights",
     )
     lateral_crossrange_deadband_high_speed_km: float = describe(
         150.0,

@@ -67,10 +67,10 @@ class ProfileLaw(ABC):
         """Aim the rest of the profile at this terminal drag (same terminal energy): the nominal one scaled by
         the sensed-over-modelled drag ratio (:class:`~guidance_node.entry_guidance.EntryGuidance`)."""
 
-    #: how the pre-entry sweep scores a bank: False, the range error of the initial profile at the end of
-    #: pre-entry (thesis 3.1); True, the range error of the whole flight that follows the profile as
-    #: corrected at the first closed-loop step, without further correction (thesis 4.5 stage 2)
-    planned_by_whole_flight: bool = False
+    #: how the pre-entry sweep keeps a bank (reentry_sil.planning.pre_entry): False, by the range error of the
+    #: initial profile at the end of pre-entry (thesis 3.1); True, the smallest bank whose whole closed-loop
+    #: ground flight meets the spec (thesis 4.5 stage 2 chooses by simulation)
+    planned_by_closed_loop_flights: bool = False
 
     @abstractmethod
     def status_values(self) -> tuple[tuple[str, float], ...]:

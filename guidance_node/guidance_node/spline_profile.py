@@ -154,7 +154,7 @@ class SplineProfileLaw(ProfileLaw):
     """The custom spline profile (module docstring), in the mode ``params.spline_mode``."""
 
     first_phase = Phase.HEAT_FLUX_PEAK
-    planned_by_whole_flight = True  # the translation zeroes nearly every bank's score at the handover
+    planned_by_closed_loop_flights = True  # the translation zeroes nearly every bank's handover score
 
     def __init__(self, params: GuidanceParameters, model: GuidanceModel, target: GuidanceTarget):
         self.params = params

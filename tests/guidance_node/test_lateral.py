@@ -75,3 +75,17 @@ def test_a_small_heading_error_far_from_the_target_reverses_on_the_crossrange_de
     assert lat.update(7000.0, math.radians(3.0), 1.0e6) == (1.0, False)
     assert lat.update(7000.0, math.radians(3.0), 4.0e6) == (-1.0, True)
     assert LateralGuidance(P).update(7000.0, 0.0)[1] is False
+
+
+def test_reversals_stop_at_their_bound_and_the_sign_is_held():
+    """With ``lateral_reversals_max`` 2, a heading error that alternates beyond the deadband while turning away
+    reverses the sign twice and then never again: the third would-be reversal keeps the sign."""
+    from dataclasses import replace
+
+    lat = LateralGuidance(replace(P, lateral_reversals_max=2))
+    d = math.radians
+    assert lat.update(7000.0, d(2.6)) == (-1.0, False)
+    assert lat.update(7000.0, d(-11.0)) == (1.0, True)
+    assert lat.update(7000.0, d(11.0)) == (-1.0, True)
+    assert lat.update(7000.0, d(-11.0)) == (-1.0, False)  # bound reached: held, though outside and turning away
+    assert lat.reversals == 2

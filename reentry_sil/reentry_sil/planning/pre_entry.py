@@ -1,19 +1,24 @@
-"""Pre-flight planning: the pre-entry bank sweep (thesis 3.1 and 3.5, L1485-L1488, L1824-L1829).
+"""Pre-flight planning: the pre-entry bank sweep (thesis 3.1 and 3.5, L1485-L1488, L1824-L1829; 4.5 stage 2).
 
 For each bank of the grid (default 11 values from 10 to 70 deg) a fast simulation flies the
 pre-entry phase with that bank held (the real guidance and controller in the loop, so the
 lateral sign logic is the flight one) up to the end of pre-entry (q = 478.8 Pa). There the
-guidance predicts the range of its initial reference profile from the current state; the bank
-kept is the one with the least ``|R_togo - R_pred|``, the range error the in-flight correction
-would have to remove. Banks within ``pre_entry_sweep_tie_km`` of that least error are ties: the
-smallest bank of the ties, whose lift is the most vertical and so whose pull-out is the gentlest
-(the least peak heat flux), is flown whole on the ground and kept if that flight meets the spec;
-else the least-error bank is kept. A steep entry scores every bank within a few km, an error the
-correction removes in its first steps, and the least-error bank, often the steepest (70 deg), took
-such entries over the heat-flux limit. The flight check is needed because the score does not
-always predict the flight: the spline profile's translation scores many banks near zero, and some
-of them end hundreds of km off. Each candidate costs the ~300 steps of pre-entry, the tie check
-one whole flight.
+guidance predicts the range of its initial reference profile from the current state: the
+candidate's score ``R_togo - R_pred``, the range error the in-flight correction would have to
+remove. How a bank is then kept depends on the profile (``ProfileLaw.planned_by_closed_loop_flights``):
+
+* **Shuttle-style** (thesis 3.1): the least |score|. Banks within ``pre_entry_sweep_tie_km`` of it are
+  ties: the smallest bank of the ties, whose lift is the most vertical and so whose pull-out is the
+  gentlest (the least peak heat flux), is flown whole on the ground and kept if that flight meets the
+  spec; else the least-error bank. A steep entry scores every bank within a few km, an error the
+  correction removes in its first steps, and the least-error bank, often the steepest (70 deg), took
+  such entries over the heat-flux limit.
+* **Spline** (thesis 4.5 stage 2 picks the bank by simulation): the handover translation zeroes nearly
+  every bank's score, so the score cannot choose. The candidates are flown whole on the ground, closed
+  loop, from the smallest bank up, and the first whose flight meets the spec is kept (none: the least
+  miss). The smallest bank keeps the most lift for the dispersions a Monte Carlo flies; a larger one is
+  taken only when the gentler pull-outs leave the vehicle too high to dive onto the profile of a near
+  target. Each flown candidate costs one flight (~0.3 s) on top of its ~300 steps of pre-entry.
 
 A bank too small for the entry lets the vehicle climb back in pre-entry (a skip, "returns in
 ceiling", thesis L2288-L2303): such candidates are refused, whatever their range error,
@@ -24,7 +29,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from reentry_sil.runs.direct_loop import FlightSetup, fly_closed_loop, fly_pre_entry
+from reentry_sil.runs.direct_loop import FlightSetup, LoopState, fly_closed_loop, fly_pre_entry
 
 __all__ = ["SweepCandidate", "PreEntryPlan", "plan_pre_entry_bank"]
 
@@ -36,6 +41,7 @@ class SweepCandidate:
     handover_speed_mps: float
     handover_time_s: float
     climbed: bool  # the flight-path angle turned positive during pre-entry (a skip)
+    flown_miss_m: float = math.nan  # miss distance of its whole ground flight (nan: not flown)
 
 
 @dataclass(frozen=True)
@@ -49,11 +55,11 @@ class PreEntryPlan:
 
 
 def plan_pre_entry_bank(setup: FlightSetup) -> PreEntryPlan:
-    """Sweep the pre-entry bank; keep the least predicted range error at the end of pre-entry (ties: the least bank).
+    """Sweep the pre-entry bank and keep one by the profile's rule (module docstring).
 
     Flown on the ground's view of the run (:meth:`FlightSetup.on_the_ground`)."""
     setup = setup.on_the_ground()
-    candidates = []
+    candidates, states = [], {}
     for bank in setup.nodes.guidance.pre_entry_sweep_rad():
         state = fly_pre_entry(setup, bank)
         climbed = any(p.flight_path_angle_rad > 0.0 for p in state.points)
@@ -61,32 +67,41 @@ def plan_pre_entry_bank(setup: FlightSetup) -> PreEntryPlan:
             candidates.append(SweepCandidate(bank, math.nan, math.nan, math.nan, climbed))
             continue
         end = state.points[-1]
-        score = state.handover.range_error_m
-        if state.guidance.law.planned_by_whole_flight and not climbed:
-            state.guidance.range_correction = False
-            score = _whole_flight_range_error_m(setup, fly_closed_loop(setup, start=state))
-        candidates.append(SweepCandidate(bank, score, end.speed_mps, end.time_s, climbed))
+        candidates.append(SweepCandidate(bank, state.handover.range_error_m, end.speed_mps, end.time_s, climbed))
+        states[bank] = state
     valid = [c for c in candidates if math.isfinite(c.range_error_m) and not c.climbed]
     if not valid:
         raise RuntimeError("no pre-entry bank of the sweep reaches the end of pre-entry without climbing")
+    if states[valid[0].bank_rad].guidance.law.planned_by_closed_loop_flights:
+        return _gentlest_flown_to_spec(setup, candidates, valid, states)
     best = min(valid, key=lambda c: abs(c.range_error_m))
     tie_m = setup.nodes.guidance.pre_entry_sweep_tie_km * 1000.0
     gentlest = min((c for c in valid if abs(c.range_error_m) <= abs(best.range_error_m) + tie_m),
                    key=lambda c: c.bank_rad)
-    if gentlest is not best and _flown_to_spec(setup, gentlest.bank_rad):
+    if gentlest is not best and _ground_flight(setup, states[gentlest.bank_rad])["meets_spec"]:
         best = gentlest
     return PreEntryPlan(best.bank_rad, tuple(candidates))
 
 
-def _whole_flight_range_error_m(setup: FlightSetup, result) -> float:
-    """Desired less flown range of a whole flight (the sign of R_togo - R_pred: positive, short)."""
+def _gentlest_flown_to_spec(setup: FlightSetup, candidates: list[SweepCandidate], valid: list[SweepCandidate],
+                            states: dict[float, LoopState]) -> PreEntryPlan:
+    """The smallest valid bank whose closed-loop ground flight meets the spec (none: the least miss)."""
+    flown: dict[float, SweepCandidate] = {}
+    kept = None
+    for c in sorted(valid, key=lambda c: c.bank_rad):
+        t = _ground_flight(setup, states[c.bank_rad])
+        flown[c.bank_rad] = SweepCandidate(c.bank_rad, c.range_error_m, c.handover_speed_mps, c.handover_time_s,
+                                           c.climbed, 1000.0 * t["errors"]["miss_distance_km"])
+        if t["meets_spec"]:
+            kept = c.bank_rad
+            break
+    if kept is None:
+        kept = min(flown.values(), key=lambda c: c.flown_miss_m).bank_rad
+    return PreEntryPlan(kept, tuple(flown.get(c.bank_rad, c) for c in candidates))
+
+
+def _ground_flight(setup: FlightSetup, pre_entry: LoopState) -> dict:
+    """The report terminal of the whole flight on from a candidate's pre-entry (consumed: flown on in place)."""
     from reentry_sil.reports.report import closed_loop_terminal
 
-    return -1000.0 * closed_loop_terminal(setup, result)["errors"]["range_km"]
-
-
-def _flown_to_spec(setup: FlightSetup, bank_rad: float) -> bool:
-    """Whether the whole flight with this pre-entry bank meets the spec (errors, limits, the triggered Mach)."""
-    from reentry_sil.reports.report import closed_loop_terminal
-
-    return bool(closed_loop_terminal(setup, fly_closed_loop(setup, pre_entry_bank_rad=bank_rad))["meets_spec"])
+    return closed_loop_terminal(setup, fly_closed_loop(setup, start=pre_entry))

@@ -115,26 +115,22 @@ def test_closed_loop_is_deterministic(repo, vehicle):
     assert a.points[-1] == b.points[-1]
 
 
-def test_spline_pre_entry_sweep_scores_each_bank_by_its_uncorrected_whole_flight(repo):
-    """Thesis 4.5 stage 2: with the spline profile each bank's score is the desired less the flown range of a
-    whole flight that follows the profile as built at the handover (translated to the range to go) with no
-    further correction. Checked on two banks against the great-circle range that flight covers from the entry
-    point, computed here, and the profile it follows: unchanged from the handover to the transition."""
-    from reentry_common.earth import great_circle_range_m
-    from reentry_sil.runs.direct_loop import fly_pre_entry
+def test_spline_pre_entry_sweep_keeps_the_smallest_bank_whose_ground_flight_meets_the_spec(repo):
+    """With the spline profile the sweep flies the candidates whole, closed loop, from the smallest bank up and
+    keeps the first that meets the spec. Checked on the short-range scenario (a near target: gentle pull-outs
+    end long) by flying every bank up to the kept one again from the start, here, with the report's own
+    judgement: every smaller valid bank is out of spec, the kept one in spec with the miss the plan recorded."""
+    from reentry_sil.reports.report import closed_loop_terminal
 
-    setup = FlightSetup.from_files(repo / "scenarios" / "ixv_nominal.yaml",
+    setup = FlightSetup.from_files(repo / "scenarios" / "ixv_short_range.yaml",
                                    overrides={"guidance_node": {"profile": "spline"}})
     plan = plan_pre_entry_bank(setup)
-    flown = [c for c in plan.candidates if not c.climbed]
-    assert len(flown) >= 2
-    eip = setup.scenario.eip
-    for c in (flown[0], flown[-1]):
-        state = fly_pre_entry(setup.on_the_ground(), c.bank_rad)
-        state.guidance.range_correction = False
-        r = fly_closed_loop(setup.on_the_ground(), start=state)
-        last = r.points[-1]
-        covered = great_circle_range_m(eip.latitude_rad, eip.longitude_rad, last.latitude_rad, last.longitude_rad)
-        assert c.range_error_m == pytest.approx(setup.scenario.range_to_target_m - covered, abs=1.0)
-        followed = {o.profile.drags_mps2[3:] for o in r.guidance if o.phase.value not in ("pre_entry", "transition")}
-        assert len(followed) == 1
+    ground = setup.on_the_ground()
+    valid = [c for c in plan.candidates if math.isfinite(c.range_error_m) and not c.climbed]
+    for c in valid:
+        if c.bank_rad > plan.bank_rad:
+            assert math.isnan(c.flown_miss_m)  # never flown: a smaller bank was kept first
+            continue
+        t = closed_loop_terminal(ground, fly_closed_loop(ground, pre_entry_bank_rad=c.bank_rad))
+        assert t["meets_spec"] == (c.bank_rad == plan.bank_rad), math.degrees(c.bank_rad)
+        assert c.flown_miss_m == pytest.approx(1000.0 * t["errors"]["miss_distance_km"], abs=1e-6)
