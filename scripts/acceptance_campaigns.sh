@@ -5,7 +5,7 @@
 #
 # Into OUT/: the 1000-run default-dispersion IXV Monte Carlo (seed 2026) and a held-out one (400 runs, seed 7) with
 # the Shuttle-style profile; the 300-entry envelope sweep (seed 31, targets across each entry's band) with it; the
-# 1000-run Monte Carlo with the spline profile (equidistant); an envelope sweep per spline mode (seed 51,
+# 1000-run Monte Carlo with the spline profile (equidistant); an envelope sweep per spline mode (seed 61,
 # SPLINE_SWEEP_RUNS entries each, default 100). Each campaign folder has its table, summary and plots; each sweep's
 # numbers by geometry go to OUT/<name>.report (scripts/envelope_report.py). About 45 min on 2 cores.
 set -euo pipefail
@@ -28,7 +28,7 @@ if [ "$jobs" != 0 ]; then job_opt=(--jobs "$jobs"); fi
 "$sil" montecarlo --scenario "$scenario" --runs 1000 --seed 2026 --out "$out/mc_spline" \
     --set guidance_node.profile=spline "${job_opt[@]}"
 for mode in equidistant far_from_ceiling far_from_dynamic_pressure far_from_load_factor far_from_heat_flux; do
-    "$sil" sweep --scenario "$scenario" --random "$spline_runs" --seed 51 --bounds "$bounds" \
+    "$sil" sweep --scenario "$scenario" --random "$spline_runs" --seed 61 --bounds "$bounds" \
         --out "$out/sweep_spline_$mode" --set guidance_node.profile=spline \
         --set "guidance_node.spline_mode=$mode" "${job_opt[@]}"
     "$py" "$here/scripts/envelope_report.py" "$out/sweep_spline_$mode" | tee "$out/sweep_spline_$mode.report"

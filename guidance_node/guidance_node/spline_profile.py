@@ -23,7 +23,9 @@ part of the profile still to be flown stays within the limitations (eqs. 96-97, 
 grid, not only at the segment ends). The range is recomputed after every parameter (thesis: "with
 the updated error"). At the first closed-loop step the straight-line nodes are translated rigidly to
 zero the range error (thesis 4.5 stage 1, here by Newton on the predicted range instead of by
-simulation). Before the transition its slope c joins node 4 to the terminal point (the transition
+simulation); where a limitation stops them, nodes 11-13, then 4-13, move toward it until the profile's
+range is the range to go (:meth:`SplineProfileLaw._translate`). A rigid group stopped by a limitation
+passes the rest of its step to its free nodes (:meth:`SplineProfileLaw._toward_limitation`). Before the transition its slope c joins node 4 to the terminal point (the transition
 follows node 4: no drag step at V4); at V4 it starts from the vehicle's energy, as in ch. 3.
 
 The profile stays a spline per phase through its nodes after every correction (continuous at
@@ -456,8 +458,8 @@ class SplineProfileLaw(ProfileLaw):
             u[first:13] = limit[first:13] - self.d[first:13]
             self._newton_along(u, speed, range_to_go, part)
 
-    def _newton_along(self, u: np.ndarray, speed: float, range_to_go: float, part) -> float:
-        """Move the nodes along u, within the limitations, by Newton on the predicted range; the shift."""
+    def _newton_along(self, u: np.ndarray, speed: float, range_to_go: float, part) -> None:
+        """Move the nodes along u, within the limitations, by Newton on the predicted range."""
         lo, hi = self._bounds(u, speed)
         base, shift = self.d.copy(), 0.0
         for _ in range(self.params.spline_translate_iterations):
@@ -467,7 +469,6 @@ class SplineProfileLaw(ProfileLaw):
                 break
             shift = clamp(shift + (range_to_go - r) / sens, lo, hi)
         self.d = base + shift * u
-        return shift
 
     # --- heat load (thesis L3188-L3198; the models in spline_heat_load) -------------------------
     def _integrate_heat_load(self, nav: NavigationState) -> None:

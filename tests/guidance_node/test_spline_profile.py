@@ -262,3 +262,33 @@ def test_handover_translation_reaches_the_range_to_go_past_the_straight_line_lim
     old, new = law.basis.rows(x) @ before, law.basis.rows(x) @ law.d  # the mode's own overshoot may lie outside
     tol = 1e-3  # the limitations are enforced on the corridor's speed grid (10 m/s), the spline bends between
     assert np.all(new >= np.minimum(lo, old) - tol) and np.all(new <= np.maximum(hi, old) + tol)
+
+
+def test_a_blocked_rigid_group_moves_its_free_nodes_toward_the_limitation(model):
+    """The shallow mode rests nodes 4 and 10 on the lower limitation, so the heat-flux-peak phase's rigid shift
+    of nodes 4-10 cannot go down. Asked for 100 km more range, the step passes to the nodes whose lowering adds
+    range: those on the limitation stay, node 9 is not lowered (with not-a-knot splines lowering it bends the
+    connection up: here dR/dd9 > 0), the moved ones move by one fraction of their distance to the limitation,
+    none by more than the phase's step limit, and the predicted range grows."""
+    from guidance_node.drag_model import specific_energy_jpkg
+    from guidance_node.navigation_state import NavigationState
+    from reentry_common.topics import GuidancePhase as Phase
+
+    law = law_for(model, "far_from_dynamic_pressure")
+    nav = NavigationState(270.0, 0.0, 0.0, 79_800.0, 7425.0, math.radians(-0.5), 0.0, 1.48, 480.0)
+    energy = specific_energy_jpkg(nav.speed_mps, nav.altitude_m)
+    law.prepare(Phase.PRE_ENTRY, Phase.HEAT_FLUX_PEAK, nav, energy)
+    law._translated = True  # past the handover: the per-step correction
+    before, r0 = law.d.copy(), law.predict_range(nav.speed_mps, energy)
+    lower = law.limits.lower_at(law.speeds)
+    assert before[3] == pytest.approx(lower[3]) and before[9] == pytest.approx(lower[9])
+    law.correct(Phase.HEAT_FLUX_PEAK, nav.speed_mps, energy, r0 + 100_000.0)
+    moved = law.d[3:10] - before[3:10]
+    assert moved[0] == 0.0 and moved[6] == 0.0  # nodes 4 and 10 stay on the limitation
+    assert moved[5] >= 0.0  # node 9 is not lowered (that would shorten the range)
+    down = moved < 0.0
+    assert down.sum() >= 3
+    fraction = moved[down] / (lower[3:10][down] - before[3:10][down])
+    np.testing.assert_allclose(fraction, fraction[0], rtol=1e-9)
+    assert np.max(-moved) <= GuidanceParameters().spline_heat_flux_peak_step_max_mps2 + 1e-12
+    assert law.predict_range(nav.speed_mps, energy) > r0
