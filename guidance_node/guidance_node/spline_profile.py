@@ -25,7 +25,8 @@ the updated error"). At the first closed-loop step the straight-line nodes are t
 zero the range error (thesis 4.5 stage 1, here by Newton on the predicted range instead of by
 simulation); where a limitation stops them, nodes 11-13, then 4-13, move toward it until the profile's
 range is the range to go (:meth:`SplineProfileLaw._translate`). A rigid group stopped by a limitation
-passes the rest of its step to its free nodes (:meth:`SplineProfileLaw._toward_limitation`). Before the transition its slope c joins node 4 to the terminal point (the transition
+passes the rest of its step to its free nodes (:meth:`SplineProfileLaw._toward_limitation`). Before the
+transition its slope c joins node 4 to the terminal point (the transition
 follows node 4: no drag step at V4); at V4 it starts from the vehicle's energy, as in ch. 3.
 
 The profile stays a spline per phase through its nodes after every correction (continuous at
