@@ -100,9 +100,9 @@ class EntryGuidance:
         self.model = model
         self.target = target
         self.pre_entry_bank_rad = params.pre_entry_bank_rad if pre_entry_bank_rad is None else pre_entry_bank_rad
-        self.lateral = LateralGuidance(params)
         self.phase = Phase.PRE_ENTRY
         self.law = make_profile_law(params, model, target)
+        self.lateral = LateralGuidance(self.law.lateral_parameters(params))
         self.drag_ratio = 1.0  # sensed over modelled drag, low-pass filtered after pre-entry
         self._ratio_time_s: float | None = None  # the time of its last update
         self._terminal_drag: float | None = None  # the nominal terminal drag, kept at the first step after pre-entry

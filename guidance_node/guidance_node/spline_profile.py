@@ -316,6 +316,11 @@ class SplineProfileLaw(ProfileLaw):
     def set_terminal_drag(self, drag_mps2: float) -> None:
         self.terminal = replace(self.terminal, drag_mps2=drag_mps2)
 
+    def lateral_parameters(self, params: GuidanceParameters) -> GuidanceParameters:
+        """The lateral logic with the spline's own cross-range deadband at high speed (its parameter's source)."""
+        return replace(params, lateral_crossrange_deadband_high_speed_km=
+                       params.spline_lateral_crossrange_deadband_high_speed_km)
+
     def status_values(self) -> tuple[tuple[str, float], ...]:
         pr = self.profile
         drags = pr.drags_mps2
