@@ -110,13 +110,14 @@ class SplineProfileParameters(NodeParameters):
         "(limits.heat_load_jpm2; no limit, no check) [-]", minimum=0.0, maximum=0.5,
         source='thesis L3188-L3198 (the check; no margin given)')
     spline_lateral_crossrange_deadband_high_speed_km: float = describe(
-        60.0, "with the spline profile, the cross-range deadband at the high-speed point in place of "
+        100.0, "with the spline profile, the cross-range deadband at the high-speed point in place of "
         "lateral_crossrange_deadband_high_speed_km [km] (0: heading deadband only)", minimum=0.0,
         source="this project (issue 13): the spline profile flies nearer the ceiling (its lower limitation "
         "0.02 g above it) than the Shuttle-style one, so a vehicle with less L/D than the guidance knows banks "
-        "little and has little cross-range authority left: at 150 km, 29 of the 30 out-of-spec cases of the "
-        "1000-run default-dispersion Monte Carlo ended 10-55 km off sideways after one reversal; at 60 km 10 of "
-        "11 of them met the spec")
+        "little and keeps little cross-range authority: at 150 km, 29 of the 30 out-of-spec cases of the "
+        "1000-run default-dispersion Monte Carlo (seed 2026) ended 10-55 km off sideways after one reversal. "
+        "Chosen on a 300-run Monte Carlo of seed 7: 150 km 286 in spec, 100 km 296, 60 km 279 (an early "
+        "reversal costs vehicles with more L/D their range: they end long)")
     spline_transition_gain: float = _gain(
         1.0, "transition phase: constant gain on the range error [-]", 'thesis Fig. 97 (values lost), tuned')
     spline_transition_slope_step_max: float = _positive(
