@@ -430,8 +430,7 @@ class SplineProfileLaw(ProfileLaw):
         node by more than ``step_max``; only the nodes whose move changes the range the right way (with
         not-a-knot splines a node can act against its neighbours: raising node 9 bends the connection down)."""
         _, _, grad = self._range(self.d, speed, part)
-        limit = self.limits.lower_at(self.speeds) if dr > 0.0 else self.limits.upper_at(self.speeds)
-        w = limit - self.d
+        w = self._limitation_at_nodes(dr > 0.0) - self.d
         w = np.where((u != 0.0) & (grad * w * dr > 0.0), w, 0.0)
         sens, reach = float(grad @ w), float(np.max(np.abs(w)))
         if not abs(sens) > 0.0 or not reach > 0.0:
@@ -459,10 +458,14 @@ class SplineProfileLaw(ProfileLaw):
             r = self._range(self.d, speed, part)[0]
             if abs(range_to_go - r) < _TRANSLATION_TOLERANCE_M:
                 break
-            limit = self.limits.lower_at(self.speeds) if range_to_go > r else self.limits.upper_at(self.speeds)
             u = np.zeros(NODE_COUNT)
-            u[first:13] = limit[first:13] - self.d[first:13]
+            u[first:13] = (self._limitation_at_nodes(range_to_go > r) - self.d)[first:13]
             self._newton_along(u, speed, range_to_go, part)
+
+    def _limitation_at_nodes(self, more_range: bool) -> np.ndarray:
+        """The limitation at the node speeds on the side that lengthens (``more_range``: the lower) or shortens
+        the range."""
+        return self.limits.lower_at(self.speeds) if more_range else self.limits.upper_at(self.speeds)
 
     def _newton_along(self, u: np.ndarray, speed: float, range_to_go: float, part) -> None:
         """Move the nodes along u, within the limitations, by Newton on the predicted range."""

@@ -27,8 +27,9 @@ because guidance takes over from an uncontrollable, lofting state.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
+from reentry_sil.reports.report import closed_loop_terminal
 from reentry_sil.runs.direct_loop import FlightSetup, LoopState, fly_closed_loop, fly_pre_entry
 
 __all__ = ["SweepCandidate", "PreEntryPlan", "plan_pre_entry_bank"]
@@ -90,8 +91,7 @@ def _gentlest_flown_to_spec(setup: FlightSetup, candidates: list[SweepCandidate]
     kept = None
     for c in sorted(valid, key=lambda c: c.bank_rad):
         t = _ground_flight(setup, states[c.bank_rad])
-        flown[c.bank_rad] = SweepCandidate(c.bank_rad, c.range_error_m, c.handover_speed_mps, c.handover_time_s,
-                                           c.climbed, 1000.0 * t["errors"]["miss_distance_km"])
+        flown[c.bank_rad] = replace(c, flown_miss_m=1000.0 * t["errors"]["miss_distance_km"])
         if t["meets_spec"]:
             kept = c.bank_rad
             break
@@ -102,6 +102,4 @@ def _gentlest_flown_to_spec(setup: FlightSetup, candidates: list[SweepCandidate]
 
 def _ground_flight(setup: FlightSetup, pre_entry: LoopState) -> dict:
     """The report terminal of the whole flight on from a candidate's pre-entry (consumed: flown on in place)."""
-    from reentry_sil.reports.report import closed_loop_terminal
-
     return closed_loop_terminal(setup, fly_closed_loop(setup, start=pre_entry))

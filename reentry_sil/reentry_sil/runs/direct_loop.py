@@ -152,10 +152,9 @@ def fly_pre_entry(setup: FlightSetup, pre_entry_bank_rad: float | None = None) -
     return state
 
 
-def fly_closed_loop(setup: FlightSetup, pre_entry_bank_rad: float | None = None,
-                    stop_at_handover: bool = False, stop_when=None, start: LoopState | None = None
-                    ) -> ClosedLoopResult:
-    """Fly the run closed loop to a stop condition (or only through pre-entry).
+def fly_closed_loop(setup: FlightSetup, pre_entry_bank_rad: float | None = None, stop_when=None,
+                    start: LoopState | None = None) -> ClosedLoopResult:
+    """Fly the run closed loop to a stop condition (only through pre-entry: :func:`fly_pre_entry`).
 
     ``pre_entry_bank_rad`` (the pre-flight sweep's candidates) overrides the guidance's
     ``pre_entry_bank_deg``. ``stop_when(point, output)``, if given, ends the flight (stop reason
@@ -165,7 +164,7 @@ def fly_closed_loop(setup: FlightSetup, pre_entry_bank_rad: float | None = None,
     """
     t0 = time.perf_counter()
     state = start if start is not None else start_loop(setup, pre_entry_bank_rad)
-    reason = _fly(setup, state, stop_at_handover, stop_when)
+    reason = _fly(setup, state, stop_when=stop_when)
     return ClosedLoopResult(state.points, state.outputs, state.commands, reason, state.guidance.pre_entry_bank_rad,
                             time.perf_counter() - t0, state.handover, state.guidance)
 
