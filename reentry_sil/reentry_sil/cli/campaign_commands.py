@@ -194,6 +194,7 @@ def run_campaign_case(args) -> int:
     for node in ("reentry_sim_node", "guidance_node"):
         for name in ("scenario_file", "vehicle_file"):
             overrides[node].pop(name, None)
+    bands = None
     if case.scenario is not None:  # a sweep's entry point, planned again as the campaign planned it
         mapping = case.scenario
         if "band_fraction" in case.values:  # the target the campaign placed in the entry's band
@@ -203,8 +204,8 @@ def run_campaign_case(args) -> int:
             from reentry_sil.runs.run_parameters import node_parameter_set
 
             drawn = scenario_from_mapping(mapping, f"case {args.case}")
-            mapping, _ = place_in_band(FlightSetup.from_parameters(node_parameter_set(params), drawn), mapping,
-                                       case.values["band_fraction"])
+            mapping, bands = place_in_band(FlightSetup.from_parameters(node_parameter_set(params), drawn), mapping,
+                                           case.values["band_fraction"])  # the bands, computed once
         scenario = args.out / "scenario.yaml"
         scenario.write_text(yaml.safe_dump(mapping, sort_keys=False))
         overrides["guidance_node"].pop("pre_entry_bank_deg", None)
@@ -215,6 +216,7 @@ def run_campaign_case(args) -> int:
         overrides,
         check_footprint=case.scenario is not None,
         plan_pre_entry=case.scenario is not None,
+        reach=bands,
     )
     try:
         report = fly_mission(setup, args.out, args.mode, echo_plant_log=True)

@@ -73,11 +73,14 @@ def prepare_mission(
     *,
     check_footprint: bool = True,
     plan_pre_entry: bool = True,
+    reach=None,
 ) -> MissionSetup:
     """Load and validate everything, check the target is reachable, plan the pre-entry bank.
 
     The footprint and the plan are made on the ground's view of the run (the guidance's vehicle,
-    perfect navigation): a plant flying another vehicle flies the nominal plan.
+    perfect navigation): a plant flying another vehicle flies the nominal plan. ``reach`` (a
+    ``planning.reach.Reach``): the entry point's bands already computed, used instead of computing them
+    again (a band-placed sweep case, whose target was put inside them: ``campaigns.flight.place_in_band``).
     """
     from reentry_sil.planning.entry_checks import check_entry_state
     from reentry_sil.planning.pre_entry import plan_pre_entry_bank
@@ -89,7 +92,10 @@ def prepare_mission(
     setup = MissionSetup(
         FlightSetup.from_parameters(node_parameter_set(params)), Path(scenario_path), vehicle_path, params
     )
-    if check_footprint:
+    if check_footprint and reach is not None:
+        setup.reach = reach
+        setup.footprint = reach.footprint
+    elif check_footprint:
         try:
             setup.reach = check_reach(setup.flight)
         except ConfigError as exc:
