@@ -198,6 +198,7 @@ class SplineProfileLaw(ProfileLaw):
         self._set_speeds(v)
         self.c = self._slope_through_node4()
         self.profile = self.initial_profile = self._snapshot()
+        self._steps_since_build = 0
 
     def _start_at(self, speed: float, drag: float) -> None:
         """End of pre-entry: node 14 becomes the vehicle's point (thesis L2902-L2904: "the first node is
@@ -224,15 +225,15 @@ class SplineProfileLaw(ProfileLaw):
         limit_v.sort()  # np.unique, without its Python-level wrapper
         limit_v = limit_v[np.concatenate(([True], limit_v[1:] != limit_v[:-1]))]
         self._limit_v_list = limit_v.tolist()
-        n = bisect.bisect_right(self._limit_v_list, float(v[10])) if kept else 0
-        self._limit_rows_pending = 0
+        self._limit_above_v11 = bisect.bisect_right(self._limit_v_list, float(v[10]))  # first sample above V11
+        rows, done = np.zeros((limit_v.size, NODE_COUNT)), 0
+        n = min(self._limit_above_v11, self._limit_rows_done) if kept else 0
         if n and np.array_equal(self.limit_v[:n], limit_v[:n]):
-            # Above V11 the rows are the new heat-flux-peak spline's: evaluated when a bound first needs them
-            # (a direction moving nodes 11-14; the handover's translation of nodes 4-10 does not, see _bounds).
-            self.limit_rows = np.concatenate((self.limit_rows[:n], np.zeros((limit_v.size - n, NODE_COUNT))))
-            self._limit_rows_pending = n
-        else:
-            self.limit_rows = self.basis.rows(limit_v)
+            rows[:n], done = self.limit_rows[:n], n  # the same splines below V11: the same rows
+        # The rows still to compute wait for the first bound that needs them (_fill_limit_rows): after the build,
+        # the next pre-entry step; after the handover's node-14 move (rows above V11 only), a direction that
+        # moves nodes 11-14 (the translation of nodes 4-10 does not).
+        self.limit_rows, self._limit_rows_done = rows, done
         self.limit_v = limit_v
         self.limit_lower = self.limits.lower_at(limit_v)
         self.limit_upper = self.limits.upper_at(limit_v)
@@ -269,6 +270,9 @@ class SplineProfileLaw(ProfileLaw):
             self._integrate_heat_load(nav)
         if previous == Phase.PRE_ENTRY and phase != Phase.PRE_ENTRY:
             self._start_at(speed, nav.drag_mps2)
+        elif phase == Phase.PRE_ENTRY and self._steps_since_build:
+            self._fill_limit_rows()  # the build's deferred rows, in a pre-entry step (no correction: spare time)
+        self._steps_since_build += 1
         if phase == Phase.TRANSITION and previous != Phase.TRANSITION:
             slope = (self.d[3] - t.drag_mps2) / max(energy - t.energy_jpkg, 1.0)
             self.c = clamp(slope, p.transition_slope_min, self._slope_max(speed))
@@ -381,6 +385,16 @@ class SplineProfileLaw(ProfileLaw):
             return [(s13, (0, 1, 2)), (direction({11: 1.0}), (6,)), (direction({10: 1.0}), (6,))]
         return [(direction({4 + i: 1.0}), (i,)) for i in range(min(k, 5) + 1)]
 
+    def _fill_limit_rows(self, u: np.ndarray | None = None) -> None:
+        """The limit samples' basis rows not computed yet (:meth:`_set_speeds`), unless ``u`` is given and they
+        all lie above V11, where the rows are the heat-flux-peak spline's and see only nodes 11-14: for a u that
+        moves none of them those zero rows bound nothing (``rows @ u`` is zero either way)."""
+        done = self._limit_rows_done
+        if done == self.limit_v.size or (u is not None and done >= self._limit_above_v11 and not u[10:].any()):
+            return
+        self.limit_rows[done:] = self.basis.rows_ascending(self.limit_v[done:])
+        self._limit_rows_done = self.limit_v.size
+
     def _bounds(self, u: np.ndarray, speed: float) -> tuple[float, float]:
         """Range of the shift along u keeping the profile to be flown (V4 to V) within the limitations
         (eqs. 96-97 on every limit sample, not only the segment ends). A sample already outside (the
@@ -388,10 +402,9 @@ class SplineProfileLaw(ProfileLaw):
 
         A sample whose basis row does not see u (``rows @ u`` zero) bounds nothing, and each row's product
         is its own: the heat-flux-peak rows the handover leaves pending (zero) are such samples for a u that
-        moves none of nodes 11-14, so they are filled in only before the first u that does."""
-        if self._limit_rows_pending and u[10:].any():
-            n, self._limit_rows_pending = self._limit_rows_pending, 0
-            self.limit_rows[n:] = self.basis.rows_ascending(self.limit_v[n:])  # ascending, all above V11
+        moves none of nodes 11-14, so they are filled in only before the first u that does
+        (:meth:`_fill_limit_rows`)."""
+        self._fill_limit_rows(u)
         m = bisect.bisect_right(self._limit_v_list, speed)
         rows = self.limit_rows[:m]
         dd = rows @ self.d
@@ -476,7 +489,10 @@ class SplineProfileLaw(ProfileLaw):
             sens = float(grad @ u)
             if abs(range_to_go - r) < _TRANSLATION_TOLERANCE_M or not abs(sens) > 0.0:
                 break
-            shift = clamp(shift + (range_to_go - r) / sens, lo, hi)
+            new = clamp(shift + (range_to_go - r) / sens, lo, hi)
+            if new == shift:  # held at a limitation: the next iterations would evaluate the same profile
+                break
+            shift = new
         self.d = base + shift * u
 
     # --- heat load (thesis L3188-L3198; the models in spline_heat_load) -------------------------

@@ -194,8 +194,11 @@ class RangeQuadrature:
             self.rows = np.empty((10, _GL_POINTS, NODE_COUNT))
             self.rows[:7] = previous.rows[:7]  # intervals of nodes 4-11
             self.rows[7:] = basis.rows_ascending(self.points[7:].ravel()).reshape(3, _GL_POINTS, NODE_COUNT)
-        else:
-            self.rows = basis.rows(self.points.ravel()).reshape(10, _GL_POINTS, NODE_COUNT)
+        else:  # the Gauss points lie inside their intervals: 0-5 on the straight line, 6 the connection, 7-9 the peak
+            self.rows = np.empty((10, _GL_POINTS, NODE_COUNT))
+            self.rows[:6] = basis.straight(self.points[:6].ravel()).reshape(6, _GL_POINTS, NODE_COUNT)
+            self.rows[6] = basis.connection(self.points[6])
+            self.rows[7:] = basis.heat_flux_peak(self.points[7:].ravel()).reshape(3, _GL_POINTS, NODE_COUNT)
         self.vw = self.points * self.weights  # v * w
         self._rows_flat = self.rows.reshape(10 * _GL_POINTS, NODE_COUNT)
         self._vw_flat = self.vw.ravel()

@@ -196,10 +196,14 @@ def test_not_a_knot_coefficients_are_scipys_bit_for_bit():
 def test_kept_rows_after_moving_node_14_equal_rows_built_afresh(model):
     """At the handover only node 14 moves: the basis keeps its straight-line and connection splines, the
     quadrature and the limit samples keep their rows below V11; every number equals a basis, quadrature
-    and law state built from scratch for the new speeds, and ``rows_ascending`` equals ``rows``."""
+    and law state built from scratch for the new speeds, and ``rows_ascending`` equals ``rows``. The
+    build leaves the limit rows to the next pre-entry step; computed then, they equal a fresh basis'."""
     from guidance_node.spline_range import RangeQuadrature
 
     law = law_for(model)
+    assert law._limit_rows_done == 0 and not law.limit_rows.any()  # the build defers them to a pre-entry step
+    law._fill_limit_rows()
+    assert np.array_equal(law.limit_rows, SplineBasis(law.speeds).rows(law.limit_v))
     old_basis, old_quad = law.basis, law.quadrature
     law._start_at(7300.0, 1.4)
     assert law.basis.straight is old_basis.straight and law.quadrature is not old_quad
