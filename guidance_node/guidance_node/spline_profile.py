@@ -99,6 +99,10 @@ def direction(nodes: dict[int, float]) -> np.ndarray:
     return u
 
 
+_STRAIGHT_LINE_NODES = direction({n: 1.0 for n in range(4, 11)})  # the rigid shift of nodes 4-10
+_STRAIGHT_LINE_NODES.setflags(write=False)
+
+
 class _NodeFourEnergy:
     """E4(D4) = V4^2/2 + g0 h(V4, D4) and its slope, from a table of the drag over altitude at V4."""
 
@@ -212,13 +216,22 @@ class SplineProfileLaw(ProfileLaw):
 
     def _set_speeds(self, v: np.ndarray) -> None:
         """New node speeds: the basis, the quadrature and the limit samples (corridor grid and nodes, V4 to
-        V14) with their basis rows. When only node 14 moved (the handover), whatever lies below V11 is
-        unchanged and kept (the same numbers: the rows there come from the same two splines)."""
+        V14) with their basis rows. When only node 14 moved down (the handover), whatever lies below V11 is
+        unchanged and kept (the same numbers: the rows there come from the same two splines), and so are the
+        limit samples: a bound looks at the samples below the vehicle's speed, which the handover's V14 is,
+        so the old V14 and the grid above the new one never count again."""
         previous = getattr(self, "basis", None)
         self.speeds = v
         self.basis = SplineBasis(v, previous)
-        kept = self.basis.same_below_node_11(previous)
+        kept = self.basis.same_below_node_11(previous) and v[13] <= previous.speeds[13]
         self.quadrature = RangeQuadrature(self.basis, self.quadrature if kept else None)
+        self._directions: dict = {}
+        if self.heat_load_check:  # C(V) times the weights on the fixed quadrature points
+            q, self._heat_partial = self.quadrature, None
+            self._heat_cw = (np.interp(q.points, self.model.corridor.velocity_mps, self._heat_c) * q.weights).ravel()
+        if kept:  # the rows above V11 are the new heat-flux-peak spline's: pending
+            self._limit_rows_done = min(self._limit_rows_done, self._limit_above_v11)
+            return
         grid = self.model.corridor.velocity_mps
         grid = grid[(grid > v[3]) & (grid < v[13])]
         limit_v = np.concatenate((grid, v[3:]))
@@ -226,21 +239,13 @@ class SplineProfileLaw(ProfileLaw):
         limit_v = limit_v[np.concatenate(([True], limit_v[1:] != limit_v[:-1]))]
         self._limit_v_list = limit_v.tolist()
         self._limit_above_v11 = bisect.bisect_right(self._limit_v_list, float(v[10]))  # first sample above V11
-        rows, done = np.zeros((limit_v.size, NODE_COUNT)), 0
-        n = min(self._limit_above_v11, self._limit_rows_done) if kept else 0
-        if n and np.array_equal(self.limit_v[:n], limit_v[:n]):
-            rows[:n], done = self.limit_rows[:n], n  # the same splines below V11: the same rows
-        # The rows still to compute wait for the first bound that needs them (_fill_limit_rows): after the build,
-        # the next pre-entry step; after the handover's node-14 move (rows above V11 only), a direction that
-        # moves nodes 11-14 (the translation of nodes 4-10 does not).
-        self.limit_rows, self._limit_rows_done = rows, done
+        # The rows wait for the first bound that needs them (_fill_limit_rows): after the build, the next
+        # pre-entry step; after the handover (rows above V11 only), a direction that moves nodes 11-14 (the
+        # translation of nodes 4-10 does not).
+        self.limit_rows, self._limit_rows_done = np.zeros((limit_v.size, NODE_COUNT)), 0
         self.limit_v = limit_v
         self.limit_lower = self.limits.lower_at(limit_v)
         self.limit_upper = self.limits.upper_at(limit_v)
-        self._directions: dict = {}
-        if self.heat_load_check:  # C(V) times the weights on the fixed quadrature points
-            q, self._heat_partial = self.quadrature, None
-            self._heat_cw = (np.interp(q.points, self.model.corridor.velocity_mps, self._heat_c) * q.weights).ravel()
 
     def _snapshot(self) -> SplineProfile:
         drags = self.d.tolist()
@@ -373,7 +378,7 @@ class SplineProfileLaw(ProfileLaw):
     def _groups(self, phase: Phase, k: int) -> list[tuple[np.ndarray, tuple[int, ...]]]:
         """:meth:`groups` in interval k."""
         if phase == Phase.HEAT_FLUX_PEAK:
-            out = [(direction({n: 1.0 for n in range(4, 11)}), tuple(range(6)))]
+            out = [(_STRAIGHT_LINE_NODES, tuple(range(6)))]
             for i, seg in enumerate((7, 8, 9)):  # H1, H2, H3 (nodes 11-12, 12-13, 13-14)
                 if seg <= k:
                     out.append((direction({11 + i: 1.0}), (seg,)))
@@ -466,34 +471,45 @@ class SplineProfileLaw(ProfileLaw):
         1000 km or more after stage 1, which the heat-flux-peak correction used to chase into a skip.
         """
         part = self.quadrature.partial(min(speed, self.speeds[13]))
-        self._newton_along(direction({n: 1.0 for n in range(4, 11)}), speed, range_to_go, part)
+        r = self._newton_along(_STRAIGHT_LINE_NODES, speed, range_to_go, part)
         for first in (10, 3):  # node 11 (index 10) to 13, then node 4 to 13
-            r = self._range(self.d, speed, part)[0]
             if abs(range_to_go - r) < _TRANSLATION_TOLERANCE_M:
                 break
             u = np.zeros(NODE_COUNT)
             u[first:13] = (self._limitation_at_nodes(range_to_go > r) - self.d)[first:13]
-            self._newton_along(u, speed, range_to_go, part)
+            r = self._newton_along(u, speed, range_to_go, part)
 
     def _limitation_at_nodes(self, more_range: bool) -> np.ndarray:
         """The limitation at the node speeds on the side that lengthens (``more_range``: the lower) or shortens
         the range."""
         return self.limits.lower_at(self.speeds) if more_range else self.limits.upper_at(self.speeds)
 
-    def _newton_along(self, u: np.ndarray, speed: float, range_to_go: float, part) -> None:
-        """Move the nodes along u, within the limitations, by Newton on the predicted range."""
+    def _newton_along(self, u: np.ndarray, speed: float, range_to_go: float, part) -> float:
+        """Move the nodes along u, within the limitations, until the predicted range is the range to go: Newton
+        on 1/R(s), nearly linear in the shift s where R (an integral of 1/D) is not (Newton on R overshoots a
+        shift that lowers the drag: 5-6 iterations against 2-3). Returns the predicted range of the result."""
         lo, hi = self._bounds(u, speed)
-        base, shift = self.d.copy(), 0.0
+        t, base, shift = self.terminal, self.d.copy(), 0.0
+        along = self.quadrature.along(base, u, min(speed, self.speeds[13]), part)
+
+        def range_and_slope(s: float) -> tuple[float, float]:
+            d4 = float(base[3] + s * u[3])
+            r, sens = along(s)
+            e4, de4 = self.e4(d4)
+            r_t, dr_t = transition_range_and_derivative(d4, e4, de4, t.drag_mps2, t.energy_jpkg)
+            return r + r_t, sens + dr_t * float(u[3])
+
+        r, sens = range_and_slope(shift)
         for _ in range(self.params.spline_translate_iterations):
-            r, _, grad = self._range(base + shift * u, speed, part)
-            sens = float(grad @ u)
             if abs(range_to_go - r) < _TRANSLATION_TOLERANCE_M or not abs(sens) > 0.0:
                 break
-            new = clamp(shift + (range_to_go - r) / sens, lo, hi)
+            new = clamp(shift + (range_to_go - r) / sens * (r / range_to_go), lo, hi)
             if new == shift:  # held at a limitation: the next iterations would evaluate the same profile
                 break
             shift = new
+            r, sens = range_and_slope(shift)
         self.d = base + shift * u
+        return r
 
     # --- heat load (thesis L3188-L3198; the models in spline_heat_load) -------------------------
     def _integrate_heat_load(self, nav: NavigationState) -> None:

@@ -32,7 +32,7 @@ from scipy.linalg.lapack import dgtsv as _gtsv
 
 from .spline_geometry import NODE_COUNT
 
-__all__ = ["SplineBasis", "RangeQuadrature", "transition_range_and_derivative"]
+__all__ = ["SplineBasis", "RangeAlong", "RangeQuadrature", "transition_range_and_derivative"]
 
 _GL_POINTS = 8
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(_GL_POINTS)
@@ -114,7 +114,7 @@ class SplineBasis:
     def __init__(self, speeds: np.ndarray, previous: "SplineBasis | None" = None):
         self.speeds = np.asarray(speeds, dtype=float)
         v = self.speeds
-        if previous is not None and np.array_equal(previous.speeds[:12], v[:12]):
+        if previous is not None and previous.speeds[:12].tolist() == v[:12].tolist():
             self.straight, self.connection = previous.straight, previous.connection  # unchanged below V12
         else:
             self.straight = _Cubic(v[3:10], 3)
@@ -189,8 +189,7 @@ class RangeQuadrature:
         half = 0.5 * (hi - lo)
         self.points = ((0.5 * (lo + hi))[:, None] + half[:, None] * _GL_X[None, :])  # (10, n)
         self.weights = half[:, None] * _GL_W[None, :]
-        if (previous is not None and basis.same_below_node_11(previous.basis)
-                and np.array_equal(previous.points[:7], self.points[:7])):
+        if previous is not None and basis.same_below_node_11(previous.basis):  # nodes 4-12 unchanged: the same points
             self.rows = np.empty((10, _GL_POINTS, NODE_COUNT))
             self.rows[:7] = previous.rows[:7]  # intervals of nodes 4-11
             self.rows[7:] = basis.rows_ascending(self.points[7:].ravel()).reshape(3, _GL_POINTS, NODE_COUNT)
@@ -228,6 +227,13 @@ class RangeQuadrature:
         self.partial(speed)
         return self._partial[2]
 
+    def along(self, d: np.ndarray, u: np.ndarray, speed: float, part=None) -> "RangeAlong":
+        """The range below ``speed`` of the profiles ``d + s u`` as a function of s (:class:`RangeAlong`)."""
+        k, vw_p, rows_p = self.partial(speed) if part is None else part
+        n = k * _GL_POINTS
+        rows = np.concatenate((self._rows_flat[:n], rows_p))
+        return RangeAlong(np.concatenate((self._vw_flat[:n], vw_p)), rows @ d, rows @ u)
+
     def ranges(self, d: np.ndarray, speed: float, part=None) -> tuple[np.ndarray, np.ndarray]:
         """Range of each interval of the 10 below ``speed`` (0 above it) and dR/dd of their sum.
 
@@ -244,3 +250,19 @@ class RangeQuadrature:
         per[k] = fp.sum()
         grad = -((f * inv) @ self._rows_flat[:n]) - (fp * invp) @ rows_p
         return per, grad
+
+
+class RangeAlong:
+    """The spline phases' range ``R(s) = sum w v / (D + s b)`` (and dR/ds) of the profiles ``d + s u`` on the
+    quadrature points of :meth:`RangeQuadrature.ranges` (D = B d, b = B u on them: the profile is linear in the
+    node drags), a few vector operations per s instead of the basis products: for a root search along u."""
+
+    __slots__ = ("_vw", "_drag", "_rate")
+
+    def __init__(self, vw: np.ndarray, drag: np.ndarray, rate: np.ndarray):
+        self._vw, self._drag, self._rate = vw, drag, rate
+
+    def __call__(self, s: float) -> tuple[float, float]:
+        inv = 1.0 / (self._drag + s * self._rate)
+        f = self._vw * inv
+        return float(f.sum()), -float((f * inv) @ self._rate)
