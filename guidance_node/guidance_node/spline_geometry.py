@@ -57,10 +57,11 @@ def mach_speed_on_curve(drag_model: DragModel, mach: float, drag_at, guess_mps: 
 def node_speeds(terminal_speed_mps: float, v4: float, v11: float, entry_speed_mps: float) -> np.ndarray:
     """The 14 node speeds (ascending) from V1, V4, V11 and V14 (module docstring)."""
     v10 = 0.5 * (v4 + v11)
-    t = np.linspace(terminal_speed_mps, v4, 4)
-    s = np.linspace(v4, v10, 7)
-    h = np.linspace(v11, entry_speed_mps, 4)
-    return np.concatenate((t, s[1:], h))
+    out = []
+    for lo, hi, n, first in ((terminal_speed_mps, v4, 4, 0), (v4, v10, 7, 1), (v11, entry_speed_mps, 4, 0)):
+        step = (hi - lo) / (n - 1)  # np.linspace's arithmetic, on Python floats (~10 us less per call)
+        out += [lo + i * step for i in range(first, n - 1)] + [hi]
+    return np.array(out)
 
 
 def equidistant_drags(corridor: GuidanceCorridor, speeds: np.ndarray) -> np.ndarray:

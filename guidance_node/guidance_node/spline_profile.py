@@ -170,6 +170,7 @@ class SplineProfileLaw(ProfileLaw):
         self.profile: SplineProfile | None = None
         self.initial_profile: SplineProfile | None = None
         self._translated = False
+        self.limit_v: np.ndarray | None = None  # the limit samples, computed when needed (_fill_limit_rows)
         self._range_memo: tuple | None = None
         self._term, self._v4, self.e4 = _pre_flight(params, model, target)
         # The heat-load check (thesis L3188-L3198), on when the onboard vehicle has a heat-load limit.
@@ -215,8 +216,9 @@ class SplineProfileLaw(ProfileLaw):
         self._set_speeds(v)
 
     def _set_speeds(self, v: np.ndarray) -> None:
-        """New node speeds: the basis, the quadrature and the limit samples (corridor grid and nodes, V4 to
-        V14) with their basis rows. When only node 14 moved down (the handover), whatever lies below V11 is
+        """New node speeds: the basis and the quadrature; the limit samples (corridor grid and nodes, V4 to V14)
+        and their basis rows wait for the first bound that needs them or the next pre-entry step
+        (:meth:`_fill_limit_rows`). When only node 14 moved down (the handover), whatever lies below V11 is
         unchanged and kept (the same numbers: the rows there come from the same two splines), and so are the
         limit samples: a bound looks at the samples below the vehicle's speed, which the handover's V14 is,
         so the old V14 and the grid above the new one never count again."""
@@ -229,23 +231,33 @@ class SplineProfileLaw(ProfileLaw):
         if self.heat_load_check:  # C(V) times the weights on the fixed quadrature points
             q, self._heat_partial = self.quadrature, None
             self._heat_cw = (np.interp(q.points, self.model.corridor.velocity_mps, self._heat_c) * q.weights).ravel()
-        if kept:  # the rows above V11 are the new heat-flux-peak spline's: pending
+        if kept and self.limit_v is not None:  # the rows above V11 are the new heat-flux-peak spline's: pending
             self._limit_rows_done = min(self._limit_rows_done, self._limit_above_v11)
+        else:
+            self.limit_v = None
+
+    def _fill_limit_rows(self, u: np.ndarray | None = None) -> None:
+        """The limit samples (if the speeds changed) and their basis rows not computed yet (:meth:`_set_speeds`),
+        unless ``u`` is given and the pending rows all lie above V11, where they are the heat-flux-peak spline's
+        and see only nodes 11-14: for a u that moves none of them those zero rows bound nothing (``rows @ u`` is
+        zero either way; the handover's translation of nodes 4-10)."""
+        if self.limit_v is None:
+            v = self.speeds
+            grid = self.model.corridor.velocity_mps
+            grid = grid[(grid > v[3]) & (grid < v[13])]
+            limit_v = np.concatenate((grid, v[3:]))
+            limit_v.sort()  # np.unique, without its Python-level wrapper
+            self.limit_v = limit_v = limit_v[np.concatenate(([True], limit_v[1:] != limit_v[:-1]))]
+            self._limit_v_list = limit_v.tolist()
+            self._limit_above_v11 = bisect.bisect_right(self._limit_v_list, float(v[10]))  # first sample above V11
+            self.limit_rows, self._limit_rows_done = np.zeros((limit_v.size, NODE_COUNT)), 0
+            self.limit_lower = self.limits.lower_at(limit_v)
+            self.limit_upper = self.limits.upper_at(limit_v)
+        done = self._limit_rows_done
+        if done == self.limit_v.size or (u is not None and done >= self._limit_above_v11 and not u[10:].any()):
             return
-        grid = self.model.corridor.velocity_mps
-        grid = grid[(grid > v[3]) & (grid < v[13])]
-        limit_v = np.concatenate((grid, v[3:]))
-        limit_v.sort()  # np.unique, without its Python-level wrapper
-        limit_v = limit_v[np.concatenate(([True], limit_v[1:] != limit_v[:-1]))]
-        self._limit_v_list = limit_v.tolist()
-        self._limit_above_v11 = bisect.bisect_right(self._limit_v_list, float(v[10]))  # first sample above V11
-        # The rows wait for the first bound that needs them (_fill_limit_rows): after the build, the next
-        # pre-entry step; after the handover (rows above V11 only), a direction that moves nodes 11-14 (the
-        # translation of nodes 4-10 does not).
-        self.limit_rows, self._limit_rows_done = np.zeros((limit_v.size, NODE_COUNT)), 0
-        self.limit_v = limit_v
-        self.limit_lower = self.limits.lower_at(limit_v)
-        self.limit_upper = self.limits.upper_at(limit_v)
+        self.limit_rows[done:] = self.basis.rows_ascending(self.limit_v[done:])
+        self._limit_rows_done = self.limit_v.size
 
     def _snapshot(self) -> SplineProfile:
         drags = self.d.tolist()
@@ -389,16 +401,6 @@ class SplineProfileLaw(ProfileLaw):
             s13 = direction({4: 1.0, 5: 1.0, 6: 1.0, 7: 1.0, 8: 1.0 - f8, 9: 1.0 - f9})
             return [(s13, (0, 1, 2)), (direction({11: 1.0}), (6,)), (direction({10: 1.0}), (6,))]
         return [(direction({4 + i: 1.0}), (i,)) for i in range(min(k, 5) + 1)]
-
-    def _fill_limit_rows(self, u: np.ndarray | None = None) -> None:
-        """The limit samples' basis rows not computed yet (:meth:`_set_speeds`), unless ``u`` is given and they
-        all lie above V11, where the rows are the heat-flux-peak spline's and see only nodes 11-14: for a u that
-        moves none of them those zero rows bound nothing (``rows @ u`` is zero either way)."""
-        done = self._limit_rows_done
-        if done == self.limit_v.size or (u is not None and done >= self._limit_above_v11 and not u[10:].any()):
-            return
-        self.limit_rows[done:] = self.basis.rows_ascending(self.limit_v[done:])
-        self._limit_rows_done = self.limit_v.size
 
     def _bounds(self, u: np.ndarray, speed: float) -> tuple[float, float]:
         """Range of the shift along u keeping the profile to be flown (V4 to V) within the limitations

@@ -89,6 +89,7 @@ class _Cubic:
         self.cols = slice(first, first + n)
         self.c = not_a_knot_coefficients(self.x, _EYE[n])  # (4, n-1, n), C-contiguous
         self.last = n - 2
+        self._inner = self.x[1:-1]
 
     def at(self, v: float) -> np.ndarray:
         """The row at one speed (the end intervals extrapolate, as scipy's)."""
@@ -100,7 +101,7 @@ class _Cubic:
         return out
 
     def __call__(self, v: np.ndarray) -> np.ndarray:
-        i = np.minimum(np.maximum(np.searchsorted(self.x, v, side="right") - 1, 0), self.last)
+        i = np.searchsorted(self._inner, v, side="right")  # the interval, the end ones extended (0 to n - 2)
         c = self.c[:, i]
         dx = (v - self.x[i])[:, None]
         out = np.zeros((v.size, NODE_COUNT))

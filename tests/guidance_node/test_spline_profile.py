@@ -201,7 +201,7 @@ def test_kept_rows_after_moving_node_14_equal_rows_built_afresh(model):
     from guidance_node.spline_range import RangeQuadrature
 
     law = law_for(model)
-    assert law._limit_rows_done == 0 and not law.limit_rows.any()  # the build defers them to a pre-entry step
+    assert law.limit_v is None  # the build leaves the limit samples and rows to a pre-entry step
     law._fill_limit_rows()
     assert np.array_equal(law.limit_rows, SplineBasis(law.speeds).rows(law.limit_v))
     old_basis, old_quad = law.basis, law.quadrature
