@@ -2,7 +2,7 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 1255288891683
+    nanoseconds: 1255288918351
   starting_time:
     nanoseconds_since_epoch: 0
   message_count: 13827
@@ -258,11 +258,11 @@ rosbag2_bagfile_information:
       starting_time:
         nanoseconds_since_epoch: 0
       duration:
-        nanoseconds: 1255288891683
+        nanoseconds: 1255288918351
       message_count: 13827
   custom_data:
     command: scripts/refresh_golden_bag.py
-    git_revision: "5c146a8"
+    git_revision: "4e8106d"
     golden: "topics: /clock /sim/odometry /sim/imu /nav/odometry /nav/imu /guidance/drag /guidance/bank /guidance/range /guidance/lateral /guidance/status /control/bank_command"
     mode: in-process
     parameters_file: "parameters.yaml (attachment)"
