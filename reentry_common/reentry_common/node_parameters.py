@@ -13,7 +13,8 @@ the node declaration (a ``ParameterDescriptor`` with ``FloatingPointRange``/``In
 dataclass's ``__post_init__`` keeps only the rules between fields.
 
 The type is the default's: ``bool``, ``int``, ``float`` (an integer in a file or ``--set`` is
-taken as a float), ``str``, or a ``list`` of floats or of strings (a non-empty default says which).
+taken as a float), ``str``, or a ``list`` of floats or of strings (a non-empty default says which;
+an empty one is refused: rclpy declares ``[]`` a byte array, ros2/rclpy#912).
 Every invalid value becomes a
 :class:`~reentry_common.config.ConfigError` whose message is the one line a user reads.
 """
@@ -150,6 +151,8 @@ def describe(
     kind = list if isinstance(default, (list, tuple)) else type(default)
     if kind not in _KINDS:
         raise TypeError(f"unsupported parameter type {kind.__name__} (default {default!r})")
+    if kind is list and not default:  # rclpy types a declared [] as a byte array (ros2/rclpy#912), as rclpy_compat does
+        raise TypeError(f"a list parameter needs a non-empty default: rclpy would declare {description!r} a byte array")
     element = str if kind is list and default and all(isinstance(v, str) for v in default) else float
     spec = ParameterSpec(
         description,

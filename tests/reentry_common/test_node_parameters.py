@@ -132,3 +132,13 @@ def test_an_override_out_of_range_is_one_line_at_declaration(runtime):
         assert "\n" not in str(err.value)
     finally:
         node.destroy_node()
+
+
+def test_a_list_parameter_with_an_empty_default_is_refused_at_declaration():
+    """rclpy infers a declared ``[]`` as a byte array (ros2/rclpy#912), and so does rclpy_compat: an empty list
+    default would make the parameter refuse every list of numbers later set."""
+    from rclpy_compat.parameter import Parameter
+
+    assert Parameter.Type.from_parameter_value([]) == Parameter.Type.BYTE_ARRAY
+    with pytest.raises(TypeError, match="non-empty default"):
+        describe([], "speeds [m/s]")

@@ -39,12 +39,13 @@ from guidance_node.reference_profile import TerminalPoint, terminal_point
 from navigation_node.navigation_errors import NavigationErrors
 from reentry_common.earth import great_circle_range_m
 from reentry_common.vehicle import CorridorLimits
+from reentry_sil.reports.report import corridor_peaks, describe_limits_exceeded
 from reentry_sil.runs.direct_loop import FlightSetup, navigate
 from reentry_sim_node.dynamics import FlightPoint
 from reentry_sim_node.plant_builder import build_plant
 
 __all__ = ["FootprintSettings", "BoundaryFlight", "Footprint", "steep_profile", "shallow_profile", "fly_profile",
-           "compute_footprint", "reachable_band_problem", "exceeded_limits", "flight_peaks", "footprint_settings_for"]
+           "compute_footprint", "reachable_band_problem", "footprint_settings_for"]
 
 
 @dataclass(frozen=True)
@@ -204,20 +205,11 @@ def fly_profile(setup: FlightSetup, reference, pre_entry_bank_rad: float,
     return points, plant.stop_reason
 
 
-def flight_peaks(points: list[FlightPoint]) -> dict:
-    """A flight's largest heat flux, dynamic pressure and load factor."""
-    return {
-        "heat_flux_wpm2": max(p.heat_flux_wpm2 for p in points),
-        "dynamic_pressure_pa": max(p.dynamic_pressure_pa for p in points),
-        "load_factor_g": max(p.load_factor_g for p in points),
-    }
-
-
 def _flight(name, scenario, points, stop, bank_rad) -> BoundaryFlight:
     e = scenario.eip
     last = points[-1]
     rng = great_circle_range_m(e.latitude_rad, e.longitude_rad, last.latitude_rad, last.longitude_rad)
-    return BoundaryFlight(name, math.degrees(bank_rad), rng / 1000.0, stop, last, flight_peaks(points), points)
+    return BoundaryFlight(name, math.degrees(bank_rad), rng / 1000.0, stop, last, corridor_peaks(points), points)
 
 
 def compute_footprint(setup: FlightSetup, settings: FootprintSettings | None = None) -> Footprint:
@@ -241,7 +233,7 @@ def compute_footprint(setup: FlightSetup, settings: FootprintSettings | None = N
         steep_settings = replace(settings, upper_margin_mps2=settings.upper_margin_mps2 + i * _STEEP_MARGIN_STEP_MPS2)
         pts, stop = fly_profile(setup, steep_profile(model, term, steep_settings, v3), steep_bank)
         steep = _flight("steep", scenario, pts, stop, steep_bank)
-        if not exceeded_limits(steep.peaks, limits):
+        if not describe_limits_exceeded(steep.peaks, limits):
             break
 
     shallow_ref = shallow_profile(model, term, settings, v3)
@@ -260,24 +252,10 @@ def compute_footprint(setup: FlightSetup, settings: FootprintSettings | None = N
         pts, stop = fly_profile(setup, shallow_ref, shallow_bank)
     shallow = _flight("shallow", scenario, pts, stop, shallow_bank)
     least_loaded = None
-    if exceeded_limits(shallow.peaks, limits):  # the gentlest pull-out: all the lift vertical in pre-entry
+    if describe_limits_exceeded(shallow.peaks, limits):  # the gentlest pull-out: all the lift vertical in pre-entry
         pts, stop = fly_profile(setup, shallow_ref, 0.0)
         least_loaded = _flight("least-loaded", scenario, pts, stop, 0.0)
     return Footprint(steep.range_km, shallow.range_km, steep, shallow, least_loaded)
-
-
-_LIMIT_NAMES = {"heat_flux_wpm2": ("heat-flux", 1e-3, "kW/m^2"), "dynamic_pressure_pa": ("dynamic-pressure", 1.0, "Pa"),
-                "load_factor_g": ("load-factor", 1.0, "g")}
-
-
-def exceeded_limits(peaks: dict, limits: CorridorLimits) -> list[str]:
-    """The corridor limits a flight's ``peaks`` exceed, in one phrase each (none when within them)."""
-    out = []
-    for key, (name, scale, unit) in _LIMIT_NAMES.items():
-        limit = getattr(limits, key)
-        if math.isfinite(limit) and peaks[key] > limit:
-            out.append(f"the {name} limit ({peaks[key] * scale:.4g} {unit} against {limit * scale:.4g})")
-    return out
 
 
 def reachable_band_problem(fp: Footprint, limits: CorridorLimits | None = None) -> str | None:
@@ -294,7 +272,7 @@ def reachable_band_problem(fp: Footprint, limits: CorridorLimits | None = None) 
     if fp.min_range_km > fp.max_range_km:
         return (f"the steep flight reaches {fp.min_range_km:.1f} km, farther than the shallow flight's "
                 f"{fp.max_range_km:.1f} km")
-    over = exceeded_limits(fp.gentlest.peaks, limits) if limits is not None else []
+    over = describe_limits_exceeded(fp.gentlest.peaks, limits) if limits is not None else []
     if over:
         return ("no flight from this entry point stays inside the corridor: even the shallow boundary flight, "
                 f"the least loaded (with the wings level in pre-entry), exceeds {' and '.join(over)}; "

@@ -27,10 +27,9 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 from reentry_common.earth import destination_point, initial_bearing_rad
-from reentry_sil.reports.report import closed_loop_terminal
+from reentry_sil.reports.report import closed_loop_terminal, describe_limits_exceeded
 from reentry_sil.runs.direct_loop import FlightSetup, fly_closed_loop
 
-from .footprint import exceeded_limits
 from .pre_entry import plan_pre_entry_bank
 
 __all__ = ["GuidanceBand", "aimed_at", "guidance_band"]
@@ -79,7 +78,7 @@ def _fly(setup: FlightSetup, distance_km: float) -> _Flown:
     plan = plan_pre_entry_bank(aimed)
     result = fly_closed_loop(aimed, pre_entry_bank_rad=plan.bank_rad)
     terminal = closed_loop_terminal(aimed, result)
-    over = exceeded_limits(terminal["peaks"], setup.guidance_vehicle.limits)
+    over = describe_limits_exceeded(terminal["peaks"], setup.guidance_vehicle.limits)
     return _Flown(terminal["range_flown_km"], result.stop_reason, over, bool(terminal["meets_spec"]))
 
 

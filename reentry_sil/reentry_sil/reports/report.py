@@ -24,13 +24,16 @@ from typing import Sequence
 from reentry_common.atmosphere import us76
 from reentry_common.earth import great_circle_range_m
 from reentry_common.scenario import Scenario
-from reentry_common.vehicle import Vehicle
+from reentry_common.vehicle import CorridorLimits, Vehicle
 from reentry_sim_node.dynamics import FlightPoint
 from reentry_sim_node.entry_plant import PlantSettings, StopReason
 from reentry_sim_node.plant_builder import plant_settings
 
 __all__ = [
     "SPEC",
+    "corridor_peaks",
+    "limits_exceeded",
+    "describe_limits_exceeded",
     "build_report",
     "closed_loop_terminal",
     "write_report",
@@ -75,6 +78,43 @@ def _max_bank_rate_deg_s(points: Sequence[FlightPoint], gnc_step_s: float) -> fl
     return math.degrees(max(steps, default=0.0)) / gnc_step_s
 
 
+_LIMIT_NAMES = {"heat_flux_wpm2": ("heat-flux", 1e-3, "kW/m^2"), "dynamic_pressure_pa": ("dynamic-pressure", 1.0, "Pa"),
+                "load_factor_g": ("load-factor", 1.0, "g"), "bank_rate_deg_s": ("bank-rate", 1.0, "deg/s")}
+
+
+def corridor_peaks(points: Sequence[FlightPoint]) -> dict[str, float]:
+    """A flight's largest heat flux, dynamic pressure and load factor."""
+    return {
+        "heat_flux_wpm2": max(p.heat_flux_wpm2 for p in points),
+        "dynamic_pressure_pa": max(p.dynamic_pressure_pa for p in points),
+        "load_factor_g": max(p.load_factor_g for p in points),
+    }
+
+
+def _corridor_limits(lim: CorridorLimits) -> dict[str, float | None]:
+    """The vehicle's corridor limits under the peaks' keys (None: no limit)."""
+    return {k: (v if math.isfinite(v) else None) for k, v in
+            (("heat_flux_wpm2", lim.heat_flux_wpm2), ("dynamic_pressure_pa", lim.dynamic_pressure_pa),
+             ("load_factor_g", lim.load_factor_g))}
+
+
+def limits_exceeded(peaks: dict[str, float], limits: dict[str, float | None]) -> list[str]:
+    """The keys of the ``peaks`` above their limits (None: no limit); the bank rate with its tolerance."""
+    return [k for k in peaks if limits.get(k) is not None
+            and peaks[k] > limits[k] + (_RATE_TOLERANCE if k == "bank_rate_deg_s" else 0.0)]
+
+
+def describe_limits_exceeded(peaks: dict[str, float], limits: CorridorLimits) -> list[str]:
+    """The corridor limits a flight's ``peaks`` exceed, in one phrase each (none when within them): refusals and
+    band edges."""
+    lims = _corridor_limits(limits)
+    out = []
+    for key in limits_exceeded({k: v for k, v in peaks.items() if k in lims}, lims):
+        name, scale, unit = _LIMIT_NAMES[key]
+        out.append(f"the {name} limit ({peaks[key] * scale:.4g} {unit} against {lims[key] * scale:.4g})")
+    return out
+
+
 def build_report(
     scenario: Scenario,
     vehicle: Vehicle,
@@ -89,24 +129,9 @@ def build_report(
     """Assemble the report; every value but ``wall_time_s`` is deterministic."""
     last = points[-1]
     eip, t = scenario.eip, scenario.target
-    lim = vehicle.limits
-    peaks = {
-        "heat_flux_wpm2": max(p.heat_flux_wpm2 for p in points),
-        "dynamic_pressure_pa": max(p.dynamic_pressure_pa for p in points),
-        "load_factor_g": max(p.load_factor_g for p in points),
-        "bank_rate_deg_s": _max_bank_rate_deg_s(points, settings.gnc_step_s),
-    }
-    limits = {
-        "heat_flux_wpm2": lim.heat_flux_wpm2 if math.isfinite(lim.heat_flux_wpm2) else None,
-        "dynamic_pressure_pa": lim.dynamic_pressure_pa if math.isfinite(lim.dynamic_pressure_pa) else None,
-        "load_factor_g": lim.load_factor_g if math.isfinite(lim.load_factor_g) else None,
-        "bank_rate_deg_s": bank_rate_limit_deg_s,
-    }
-    exceeded = [
-        k
-        for k in peaks
-        if limits[k] is not None and peaks[k] > limits[k] + (_RATE_TOLERANCE if k == "bank_rate_deg_s" else 0.0)
-    ]
+    peaks = {**corridor_peaks(points), "bank_rate_deg_s": _max_bank_rate_deg_s(points, settings.gnc_step_s)}
+    limits = {**_corridor_limits(vehicle.limits), "bank_rate_deg_s": bank_rate_limit_deg_s}
+    exceeded = limits_exceeded(peaks, limits)
     errors = terminal_errors(scenario, last)
     meets = stop_reason == StopReason.MACH_TRIGGER and not exceeded and all(abs(errors[k]) < SPEC[k] for k in SPEC)
     terminal = {
