@@ -66,7 +66,7 @@ def _fields(t) -> str:
 
 
 def _qos(t) -> str:
-    text = f"KEEP_LAST({t.depth}), RELIABLE, VOLATILE"
+    text = f"RELIABLE, VOLATILE; published KEEP_ALL, subscribed KEEP_LAST({t.depth})"
     if t.name == "/clock":
         text += "; the nodes' time source subscribes KEEP_LAST(1), BEST_EFFORT"
     return text

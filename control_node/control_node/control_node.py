@@ -15,7 +15,7 @@ from reentry_common.node_main import run_node
 from reentry_common.node_parameters import declare_node_parameters
 from reentry_common.ros import Node, message_type
 from reentry_common.stamp_sync import StampSynchronizer
-from reentry_common.topics import CONTROL, topic
+from reentry_common.topics import CONTROL, publisher_qos, topic
 
 from .control_step import ControlStep
 from .parameters import ControlNodeParameters
@@ -32,7 +32,7 @@ class ControlNode(Node):
         cmd = topic("/control/bank_command")
         self._cmd_type = message_type(cmd.type)
         outputs = StepOutputs(self)
-        self._pub = outputs.create_publisher(self._cmd_type, cmd.name, cmd.depth)
+        self._pub = outputs.create_publisher(self._cmd_type, cmd.name, publisher_qos(cmd))
         self._sync = StampSynchronizer(["drag", "bank"], self._on_step, on_repeat=outputs.republish)
         when_outputs_heard(self, input_gate_outputs(CONTROL, self.params.recorder_node), self._open_inputs)
 

@@ -18,7 +18,7 @@ from reentry_common.ros import Node, message_type
 from reentry_common.run_facts import required_scenario_file
 from reentry_common.scenario import load_scenario
 from reentry_common.stamp_sync import StampSynchronizer
-from reentry_common.topics import GUIDANCE, TOPICS, topic
+from reentry_common.topics import GUIDANCE, TOPICS, publisher_qos, topic
 
 from .guidance_step import build_guidance, guidance_model_for, guidance_step, guidance_vehicle
 from .parameters import GuidanceNodeParameters
@@ -38,7 +38,8 @@ class GuidanceNode(Node):
         self._atmosphere = us76()
         self._types = {x.name: message_type(x.type) for x in TOPICS if x.publisher == GUIDANCE}
         outputs = StepOutputs(self)
-        self._pub = {name: outputs.create_publisher(cls, name, topic(name).depth) for name, cls in self._types.items()}
+        self._pub = {name: outputs.create_publisher(cls, name, publisher_qos(topic(name)))
+                     for name, cls in self._types.items()}
         self._sync = StampSynchronizer(["odom", "imu"], self._on_step, on_repeat=outputs.republish)
         when_outputs_heard(self, input_gate_outputs(GUIDANCE, self.params.recorder_node), self._open_inputs)
 

@@ -15,7 +15,7 @@ from reentry_common.node_main import run_node
 from reentry_common.node_parameters import declare_node_parameters
 from reentry_common.ros import Node, message_type
 from reentry_common.stamp_sync import StampSynchronizer
-from reentry_common.topics import NAVIGATION, topic
+from reentry_common.topics import NAVIGATION, publisher_qos, topic
 
 from .navigation_errors import NavigationErrors
 from .parameters import NavigationParameters
@@ -33,8 +33,9 @@ class NavigationNode(Node):
         self._odom_type = message_type(topic("/nav/odometry").type)
         self._imu_type = message_type(topic("/nav/imu").type)
         outputs = StepOutputs(self)
-        self._odom_pub = outputs.create_publisher(self._odom_type, "/nav/odometry", topic("/nav/odometry").depth)
-        self._imu_pub = outputs.create_publisher(self._imu_type, "/nav/imu", topic("/nav/imu").depth)
+        odom, imu = topic("/nav/odometry"), topic("/nav/imu")
+        self._odom_pub = outputs.create_publisher(self._odom_type, odom.name, publisher_qos(odom))
+        self._imu_pub = outputs.create_publisher(self._imu_type, imu.name, publisher_qos(imu))
         self._sync = StampSynchronizer(["odom", "imu"], self._on_step, on_repeat=outputs.republish)
         when_outputs_heard(self, input_gate_outputs(NAVIGATION, self.params.recorder_node), self._open_inputs)
 

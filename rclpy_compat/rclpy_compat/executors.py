@@ -56,7 +56,6 @@ class Executor:
             if node not in self._nodes:
                 return
             self._nodes.remove(node)
-            self._batch = [b for b in self._batch if b[2] is not node]
             node.executor = None
         self.wake()
 
@@ -154,7 +153,13 @@ class Executor:
             with self._cv:
                 if not self._work:
                     self._cv.wait(wait)
-        return self._batch.pop(0)
+        # The ready work of one wait is taken in turn, as rclpy's kept generator yields it, also across
+        # rclpy.spin_once(node) calls, which remove and add the node each time. The entries of a node removed for
+        # good are skipped (its work, still ready, is collected again if it comes back).
+        handler, entity, node = self._batch.pop(0)
+        with self._nodes_lock:
+            present = node in self._nodes
+        return (handler, entity, node) if present else self.wait_for_ready_callbacks(timeout_sec)
 
     def _take_timer(self, tmr):
         if tmr._call():

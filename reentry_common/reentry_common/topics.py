@@ -16,7 +16,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from enum import Enum
 
-__all__ = ["Field", "Topic", "TOPICS", "topic", "NODES", "GuidancePhase"]
+__all__ = ["Field", "Topic", "TOPICS", "topic", "publisher_qos", "NODES", "GuidancePhase"]
 
 PLANT = "reentry_sim_node"
 NAVIGATION = "navigation_node"
@@ -61,7 +61,20 @@ class Topic:
     frame: str
     description: str
     fields: tuple[Field, ...] = field(default_factory=tuple)
-    depth: int = 10  # KEEP_LAST depth, RELIABLE, VOLATILE
+    depth: int = 10  # subscriptions: KEEP_LAST(depth), RELIABLE, VOLATILE; publishers: publisher_qos
+
+
+def publisher_qos(t: Topic):
+    """The QoS every publisher of the contract offers: RELIABLE, VOLATILE, KEEP_ALL (``depth`` kept for the
+    record). KEEP_ALL because rmw_zenoh gives a RELIABLE publisher congestion control BLOCK only with KEEP_ALL
+    and DROP otherwise (rmw_publisher_data.cpp; rclpy_compat does the same): with KEEP_LAST a recorder process
+    starved of CPU lost most samples of some topics while the loop flew on (measured with two runs and a sweep
+    at once: 4 of 1212 /control/bank_command, 259 of 1212 /guidance/status in the bag). With BLOCK the writer
+    waits for it and the bag is whole. A DDS RMW's KEEP_ALL reliable writer likewise waits for a reliable reader."""
+    from .ros import qos
+
+    return qos.QoSProfile(history=qos.HistoryPolicy.KEEP_ALL, depth=t.depth,
+                          reliability=qos.ReliabilityPolicy.RELIABLE, durability=qos.DurabilityPolicy.VOLATILE)
 
 
 def _v3(x: str, y: str, z: str, dx: str = "", dy: str = "", dz: str = "") -> tuple[Field, ...]:

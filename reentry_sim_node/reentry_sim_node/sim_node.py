@@ -26,7 +26,7 @@ from reentry_common.node_main import run_node
 from reentry_common.node_parameters import declare_node_parameters
 from reentry_common.ros import Node, message_type
 from reentry_common.ros import clock as ros_clock
-from reentry_common.topics import PLANT, TOPICS, topic
+from reentry_common.topics import PLANT, TOPICS, publisher_qos, topic
 
 from .corridor_monitor import corridor_statuses
 from .entry_plant import StopReason
@@ -50,7 +50,7 @@ class ReentrySimNode(Node):
 
         self._step_outputs = StepOutputs(self)  # sends step k's state again when its command is late
         self._pub = {
-            t.name: self._step_outputs.create_publisher(message_type(t.type), t.name, t.depth)
+            t.name: self._step_outputs.create_publisher(message_type(t.type), t.name, publisher_qos(t))
             for t in TOPICS
             if t.publisher == PLANT
         }

@@ -116,3 +116,43 @@ def test_publish_hook_sees_every_message(context):
     topic, typename, data, qos, stamp = seen[-1]
     assert (topic, typename, qos.depth) == ('/x', 'std_msgs/msg/Int32', 3)
     assert data == msg.serialize(Int32(data=5)) and stamp > 0
+
+
+def test_spin_once_with_the_node_added_each_call_takes_ready_subscriptions_in_turn(context):
+    """rclpy.spin_once(node) adds and removes the node per call; rclpy's executor keeps its generator of one wait's
+    ready work across the calls, so three subscriptions with messages queued are served in turn, not the first
+    three times (the recorder on a busy machine: the later topics waited until the stop)."""
+    from rclpy_compat import spin_once
+
+    node = Node('n', context=context)
+    got = []
+    keep_all = QoSProfile(history=HistoryPolicy.KEEP_ALL)
+    for name in ('a', 'b', 'c'):
+        node.create_subscription(Int32, name, lambda m, n=name: got.append(n), keep_all)
+    pubs = [node.create_publisher(Int32, name, 10) for name in ('a', 'b', 'c')]
+    for _ in range(3):
+        for pub in pubs:
+            pub.publish(Int32(data=0))
+    executor = SingleThreadedExecutor(context=context)
+    for _ in range(6):
+        spin_once(node, executor=executor, timeout_sec=0)
+    assert got == ['a', 'b', 'c', 'a', 'b', 'c']
+
+
+def test_a_node_removed_for_good_runs_no_more_callbacks(context):
+    """Work collected for a node that has since left the executor is skipped."""
+    node, other = Node('n', context=context), Node('m', context=context)
+    got = []
+    node.create_subscription(Int32, 'x', lambda m: got.append('n'), 10)
+    other.create_subscription(Int32, 'y', lambda m: got.append('m'), 10)
+    pub_x, pub_y = node.create_publisher(Int32, 'x', 10), other.create_publisher(Int32, 'y', 10)
+    for _ in range(2):
+        pub_x.publish(Int32(data=0))
+        pub_y.publish(Int32(data=0))
+    executor = SingleThreadedExecutor(context=context)
+    executor.add_node(node)
+    executor.add_node(other)
+    executor.spin_once(timeout_sec=0)  # one wait collects both; the first entry runs
+    executor.remove_node(node)
+    drain(executor, 5)
+    assert got == ['n', 'm', 'm']

@@ -27,3 +27,17 @@ def test_publishers_and_subscribers_are_contract_nodes():
         assert t.publisher in NODES
         assert set(t.subscribers) <= set(NODES)
         assert t.name.startswith("/")
+
+
+def test_every_publisher_offers_reliable_volatile_keep_all():
+    """The contract's writers offer RELIABLE + KEEP_ALL: the only history for which rmw_zenoh (and rclpy_compat)
+    give a publisher congestion control BLOCK, so a slow recorder is waited for instead of losing samples."""
+    from rclpy_compat.wire import adapted_qos
+    from reentry_common.ros import qos
+    from reentry_common.topics import publisher_qos
+
+    for t in TOPICS:
+        p = publisher_qos(t)
+        assert (p.history, p.reliability, p.durability) == (
+            qos.HistoryPolicy.KEEP_ALL, qos.ReliabilityPolicy.RELIABLE, qos.DurabilityPolicy.VOLATILE), t.name
+        assert adapted_qos(p)[0] == qos.HistoryPolicy.KEEP_ALL

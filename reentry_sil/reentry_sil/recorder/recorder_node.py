@@ -24,8 +24,9 @@ __all__ = ["RECORDER", "RecorderNode", "PublishTap", "cdr_stamp_ns", "main"]
 
 RECORDER = "reentry_recorder"
 _TIME = struct.Struct("<iI")
-# The recorder queues what it has not written yet instead of dropping it: with the contract's KEEP_LAST(10)
-# a recorder process that fell behind on a busy machine lost whole steps (tests/reentry_sil/test_node_layer.py).
+# The recorder queues what it has not written yet instead of dropping it (its reader side); the writers offer
+# KEEP_ALL (topics.publisher_qos), so that over zenoh they wait for a recorder that fell behind instead of dropping
+# its samples (tests/reentry_sil/runs/test_node_layer.py, two runs at once on a busy machine).
 _RECORD_QOS = qos.QoSProfile(history=qos.HistoryPolicy.KEEP_ALL, depth=1000)
 
 
@@ -46,7 +47,7 @@ class PublishTap:
         self.writer = BagWriter(Path(bag_dir), run_info=run_info or {}, attachments=attachments or {})
         self._topics = {t.name for t in TOPICS}
         for t in TOPICS:
-            self.writer.add_topic(t.name, t.type, QosProfile(depth=t.depth))
+            self.writer.add_topic(t.name, t.type, QosProfile(history="keep_all", depth=t.depth))
 
     def __call__(self, topic_name, typename, cdr, qos, source_timestamp_ns):
         if topic_name in self._topics:
@@ -85,7 +86,7 @@ class RecorderNode(Node):
         self.last_message_at = time.monotonic()
         self._last_stamp_ns = dict.fromkeys((t.name for t in TOPICS), -1)
         for t in TOPICS:
-            self.writer.add_topic(t.name, t.type, QosProfile(depth=t.depth))
+            self.writer.add_topic(t.name, t.type, QosProfile(history="keep_all", depth=t.depth))
             self.create_subscription(message_type(t.type), t.name,
                                      lambda data, name=t.name: self._record(name, data), _RECORD_QOS, raw=True)
 
@@ -100,14 +101,15 @@ class RecorderNode(Node):
 
     @property
     def done(self) -> bool:
-        """After a stop request: at once if :attr:`complete`, else once no message came for 0.3 s
-        (at most 3 s), so a step still on its way is in."""
+        """After a stop request: at once if :attr:`complete`, else once no message came for 0.3 s (a step still
+        on its way is in, and so is a backlog being written), at most 8 s after the request: the bag is closed
+        before the launcher's 10 s for the stop runs out."""
         if self.stop_requested_at is None:
             return False
         if self.complete:
             return True
         now = time.monotonic()
-        return now - self.last_message_at > 0.3 or now - self.stop_requested_at > 3.0
+        return now - self.last_message_at > 0.3 or now - self.stop_requested_at > 8.0
 
     def request_stop(self):
         if self.stop_requested_at is None:
@@ -131,7 +133,7 @@ def main(args=None) -> int:
     """Record until SIGINT/SIGTERM, then drain what is still arriving and close the bag."""
     import signal
 
-    from reentry_common.ros import rclpy
+    from reentry_common.ros import executors, rclpy
 
     rclpy.init(args=args)
     node = None
@@ -141,11 +143,16 @@ def main(args=None) -> int:
         signal.signal(signal.SIGINT, stop)
         signal.signal(signal.SIGTERM, stop)
         print(f"{RECORDER}: recording to {node.params.bag_dir}", flush=True)
+        # Its own executor, the node added once: each wait's ready subscriptions are taken in turn. rclpy.spin_once
+        # adds and removes the node per call, so each call started again from the first topic with data, and on a
+        # busy machine the last topics' queues waited until the stop (measured: /guidance/status 14 of 1212).
+        executor = executors.SingleThreadedExecutor()
+        executor.add_node(node)
         while rclpy.ok() and not node.done:
             # Latency does not matter here: let messages queue up (KEEP_ALL) and drain them in
             # bursts, so the recorder is not woken once per message on a busy machine.
             before = node.writer.message_count
-            rclpy.spin_once(node, timeout_sec=0.0)
+            executor.spin_once(timeout_sec=0.0)
             if node.writer.message_count == before:
                 time.sleep(0.01)
         return 0
