@@ -474,11 +474,15 @@ class SplineProfileLaw(ProfileLaw):
         """
         part = self.quadrature.partial(min(speed, self.speeds[13]))
         r = self._newton_along(_STRAIGHT_LINE_NODES, speed, range_to_go, part)
-        for first in (10, 3):  # node 11 (index 10) to 13, then node 4 to 13
+        more_range = range_to_go > r
+        # Toward the lower limitation the straight line goes onto it first (nodes 4-10, index 3-9), so that it
+        # takes the limitation's shape instead of keeping the mode's hump above it at low speed.
+        stages = ((3, 10), (10, 13), (3, 13)) if more_range else ((10, 13), (3, 13))
+        for first, end in stages:  # node indices [first, end)
             if abs(range_to_go - r) < _TRANSLATION_TOLERANCE_M:
                 break
             u = np.zeros(NODE_COUNT)
-            u[first:13] = (self._limitation_at_nodes(range_to_go > r) - self.d)[first:13]
+            u[first:end] = (self._limitation_at_nodes(range_to_go > r) - self.d)[first:end]
             r = self._newton_along(u, speed, range_to_go, part)
 
     def _limitation_at_nodes(self, more_range: bool) -> np.ndarray:

@@ -268,6 +268,36 @@ def test_handover_translation_reaches_the_range_to_go_past_the_straight_line_lim
     assert np.all(new >= np.minimum(lo, old) - tol) and np.all(new <= np.maximum(hi, old) + tol)
 
 
+def test_toward_the_lower_limitation_the_straight_line_goes_onto_it_before_the_heat_flux_peak_nodes(model):
+    """The equidistant straight line has the corridor middle's shape (node 7 about 1 m/s^2 above nodes 4 and 10);
+    shifted rigidly down, its first node on the lower limitation stops it with the others above: a hump over
+    the ceiling at low speed, which the vehicle overshoots (sweep case 103 of seed 61 missed by 10.8 km). For
+    more range the translation then moves nodes 4-10 onto the limitation (each in proportion to its distance)
+    before the heat-flux-peak nodes, as far as the spline between them stays above it: checked that the hump is
+    gone (the nodes' heights above the limitation differ by less than 0.15 m/s^2, from more than 0.5), the
+    straight line touches the limitation, nodes 11-13 moved by one fraction of their distance, and the
+    predicted range is the range to go."""
+    from guidance_node.drag_model import specific_energy_jpkg
+    from guidance_node.navigation_state import NavigationState
+    from reentry_common.topics import GuidancePhase as Phase
+
+    law = law_for(model, "equidistant")
+    nav = NavigationState(270.0, 0.0, 0.0, 79_800.0, 7425.0, math.radians(-0.5), 0.0, 1.48, 480.0)
+    energy = specific_energy_jpkg(nav.speed_mps, nav.altitude_m)
+    law.prepare(Phase.PRE_ENTRY, Phase.HEAT_FLUX_PEAK, nav, energy)
+    before = law.d.copy()
+    lower = law.limits.lower_at(law.speeds)
+    assert np.ptp(before[3:10] - lower[3:10]) > 0.5  # the mode's straight line is not parallel to its limitation
+    law.correct(Phase.HEAT_FLUX_PEAK, nav.speed_mps, energy, 4_700_000.0)
+    assert law.predict_range(nav.speed_mps, energy) == pytest.approx(4_700_000.0, abs=50.0)
+    assert np.ptp(law.d[3:10] - lower[3:10]) < 0.15
+    x = np.linspace(law.speeds[3], law.speeds[9], 400)
+    assert np.min(np.abs(law.basis.rows(x) @ law.d - law.limits.lower_at(x))) < 1e-3
+    fraction = (law.d[10:13] - before[10:13]) / (lower[10:13] - before[10:13])
+    assert 0.0 < fraction[0] < 1.0
+    np.testing.assert_allclose(fraction, fraction[0], rtol=1e-9)
+
+
 def test_a_blocked_rigid_group_moves_its_free_nodes_toward_the_limitation(model):
     """The shallow mode rests nodes 4 and 10 on the lower limitation, so the heat-flux-peak phase's rigid shift
     of nodes 4-10 cannot go down. Asked for 100 km more range, the step passes to the nodes whose lowering adds
