@@ -23,8 +23,9 @@ part of the profile still to be flown stays within the limitations (eqs. 96-97, 
 grid, not only at the segment ends). The range is recomputed after every parameter (thesis: "with
 the updated error"). At the first closed-loop step the straight-line nodes are translated rigidly to
 zero the range error (thesis 4.5 stage 1, here by Newton on the predicted range instead of by
-simulation); where a limitation stops them, nodes 11-13, then 4-13, move toward it until the profile's
-range is the range to go (:meth:`SplineProfileLaw._translate`). A rigid group stopped by a limitation
+simulation); where a limitation stops them, nodes move toward it until the profile's range is the range to
+go (toward the lower one nodes 4-10 first, then 11-13, then 4-13; toward the upper one 11-13, then 4-13:
+:meth:`SplineProfileLaw._translate`). A rigid group stopped by a limitation
 passes the rest of its step to its free nodes (:meth:`SplineProfileLaw._toward_limitation`). Before the
 transition its slope c joins node 4 to the terminal point (the transition
 follows node 4: no drag step at V4); at V4 it starts from the vehicle's energy, as in ch. 3.
@@ -464,8 +465,11 @@ class SplineProfileLaw(ProfileLaw):
         """Stage 1 of thesis 4.5: the straight-line nodes 4-10 shifted rigidly to zero the range error; then,
         if they reach a limitation first, the rest of the error by moving nodes toward the limitation on the
         side that removes it, each node in proportion to its distance to it (so they reach it together; a
-        node on it stays): the heat-flux-peak nodes 11-13, then, if a limitation still stops them (a curve
-        resting on it at node 10, the shallow modes), nodes 4-13 together.
+        node on it stays): toward the lower limitation (more range) first the straight-line nodes 4-10, so the
+        straight line takes the limitation's shape instead of keeping the mode's above it (the equidistant
+        one's hump at node 7, which the vehicle overshot near the ceiling at low speed); then the heat-flux-peak
+        nodes 11-13; then, if a limitation still stops them (a curve resting on it at node 10, the shallow
+        modes), nodes 4-13 together. Toward the upper limitation 11-13, then 4-13.
 
         The thesis shifts nodes 4-9 before flight (by simulation, the transition rebuilt to the new
         node 4); here at the first closed-loop step, by Newton on the predicted range (node 10 moves
