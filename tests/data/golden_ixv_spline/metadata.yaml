@@ -2,17 +2,17 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 1255288918351
+    nanoseconds: 1262436286130
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 13827
+  message_count: 13904
   topics_with_message_count:
     - topic_metadata:
         name: /clock
         type: rosgraph_msgs/msg/Clock
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -28,13 +28,13 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_692f7a66e93a3c83e71765d033b60349ba68023a8c689a79e48078bcb5c58564
-      message_count: 1257
+      message_count: 1264
     - topic_metadata:
         name: /sim/odometry
         type: nav_msgs/msg/Odometry
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -50,13 +50,13 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
-      message_count: 1257
+      message_count: 1264
     - topic_metadata:
         name: /sim/imu
         type: sensor_msgs/msg/Imu
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -72,13 +72,13 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_7d9a00ff131080897a5ec7e26e315954b8eae3353c3f995c55faf71574000b5b
-      message_count: 1257
+      message_count: 1264
     - topic_metadata:
         name: /nav/odometry
         type: nav_msgs/msg/Odometry
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -94,13 +94,13 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
-      message_count: 1257
+      message_count: 1264
     - topic_metadata:
         name: /nav/imu
         type: sensor_msgs/msg/Imu
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -116,13 +116,13 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_7d9a00ff131080897a5ec7e26e315954b8eae3353c3f995c55faf71574000b5b
-      message_count: 1257
+      message_count: 1264
     - topic_metadata:
         name: /guidance/drag
         type: geometry_msgs/msg/Vector3Stamped
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -138,13 +138,13 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_d4829622288cbb443886e7ea94ea5671a3b1be6bab4ad04224432a65f7d7887a
-      message_count: 1257
+      message_count: 1264
     - topic_metadata:
         name: /guidance/bank
         type: geometry_msgs/msg/Vector3Stamped
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -160,13 +160,13 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_d4829622288cbb443886e7ea94ea5671a3b1be6bab4ad04224432a65f7d7887a
-      message_count: 1257
+      message_count: 1264
     - topic_metadata:
         name: /guidance/range
         type: geometry_msgs/msg/Vector3Stamped
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -182,13 +182,13 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_d4829622288cbb443886e7ea94ea5671a3b1be6bab4ad04224432a65f7d7887a
-      message_count: 1257
+      message_count: 1264
     - topic_metadata:
         name: /guidance/lateral
         type: geometry_msgs/msg/Vector3Stamped
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -204,13 +204,13 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_d4829622288cbb443886e7ea94ea5671a3b1be6bab4ad04224432a65f7d7887a
-      message_count: 1257
+      message_count: 1264
     - topic_metadata:
         name: /guidance/status
         type: diagnostic_msgs/msg/DiagnosticArray
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -226,13 +226,13 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-      message_count: 1257
+      message_count: 1264
     - topic_metadata:
         name: /control/bank_command
         type: geometry_msgs/msg/Vector3Stamped
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -248,7 +248,7 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_d4829622288cbb443886e7ea94ea5671a3b1be6bab4ad04224432a65f7d7887a
-      message_count: 1257
+      message_count: 1264
   compression_format: ""
   compression_mode: ""
   relative_file_paths:
@@ -258,11 +258,11 @@ rosbag2_bagfile_information:
       starting_time:
         nanoseconds_since_epoch: 0
       duration:
-        nanoseconds: 1255288918351
-      message_count: 13827
+        nanoseconds: 1262436286130
+      message_count: 13904
   custom_data:
     command: scripts/refresh_golden_bag.py
-    git_revision: "4e8106d"
+    git_revision: "6272800"
     golden: "topics: /clock /sim/odometry /sim/imu /nav/odometry /nav/imu /guidance/drag /guidance/bank /guidance/range /guidance/lateral /guidance/status /control/bank_command"
     mode: in-process
     parameters_file: "parameters.yaml (attachment)"
