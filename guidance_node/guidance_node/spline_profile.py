@@ -23,8 +23,9 @@ part of the profile still to be flown stays within the limitations (eqs. 96-97, 
 grid, not only at the segment ends). The range is recomputed after every parameter (thesis: "with
 the updated error"). At the first closed-loop step the straight-line nodes are translated rigidly to
 zero the range error (thesis 4.5 stage 1, here by Newton on the predicted range instead of by
-simulation); where a limitation stops them, nodes 11-13, then 4-13, move toward it until the profile's
-range is the range to go (:meth:`SplineProfileLaw._translate`). A rigid group stopped by a limitation
+simulation); where a limitation stops them, nodes move toward it until the profile's range is the range to
+go (toward the lower one nodes 4-10 first, then 11-13, then 4-13; toward the upper one 11-13, then 4-13:
+:meth:`SplineProfileLaw._translate`). A rigid group stopped by a limitation
 passes the rest of its step to its free nodes (:meth:`SplineProfileLaw._toward_limitation`). Before the
 transition its slope c joins node 4 to the terminal point (the transition
 follows node 4: no drag step at V4); at V4 it starts from the vehicle's energy, as in ch. 3.
@@ -464,8 +465,11 @@ class SplineProfileLaw(ProfileLaw):
         """Stage 1 of thesis 4.5: the straight-line nodes 4-10 shifted rigidly to zero the range error; then,
         if they reach a limitation first, the rest of the error by moving nodes toward the limitation on the
         side that removes it, each node in proportion to its distance to it (so they reach it together; a
-        node on it stays): the heat-flux-peak nodes 11-13, then, if a limitation still stops them (a curve
-        resting on it at node 10, the shallow modes), nodes 4-13 together.
+        node on it stays): toward the lower limitation (more range) first the straight-line nodes 4-10, so the
+        straight line takes the limitation's shape instead of keeping the mode's above it (the equidistant
+        one's hump at node 7, which the vehicle overshot near the ceiling at low speed); then the heat-flux-peak
+        nodes 11-13; then, if a limitation still stops them (a curve resting on it at node 10, the shallow
+        modes), nodes 4-13 together. Toward the upper limitation 11-13, then 4-13.
 
         The thesis shifts nodes 4-9 before flight (by simulation, the transition rebuilt to the new
         node 4); here at the first closed-loop step, by Newton on the predicted range (node 10 moves
@@ -474,11 +478,15 @@ class SplineProfileLaw(ProfileLaw):
         """
         part = self.quadrature.partial(min(speed, self.speeds[13]))
         r = self._newton_along(_STRAIGHT_LINE_NODES, speed, range_to_go, part)
-        for first in (10, 3):  # node 11 (index 10) to 13, then node 4 to 13
+        more_range = range_to_go > r
+        # Toward the lower limitation the straight line goes onto it first (nodes 4-10, index 3-9), so that it
+        # takes the limitation's shape instead of keeping the mode's hump above it at low speed.
+        stages = ((3, 10), (10, 13), (3, 13)) if more_range else ((10, 13), (3, 13))
+        for first, end in stages:  # node indices [first, end)
             if abs(range_to_go - r) < _TRANSLATION_TOLERANCE_M:
                 break
             u = np.zeros(NODE_COUNT)
-            u[first:13] = (self._limitation_at_nodes(range_to_go > r) - self.d)[first:13]
+            u[first:end] = (self._limitation_at_nodes(range_to_go > r) - self.d)[first:end]
             r = self._newton_along(u, speed, range_to_go, part)
 
     def _limitation_at_nodes(self, more_range: bool) -> np.ndarray:
