@@ -361,11 +361,9 @@ class SplineProfileLaw(ProfileLaw):
         key = (speed, d.tobytes())
         if self._range_memo is not None and self._range_memo[0] == key:
             return self._range_memo[1]
-        t = self.terminal
         speed = min(speed, self.speeds[13])
         per, grad = self.quadrature.ranges(d, speed, part)
-        e4, de4 = self.e4(d[3])
-        r_t, dr_t = transition_range_and_derivative(d[3], e4, de4, t.drag_mps2, t.energy_jpkg)
+        r_t, dr_t = self._transition_range(d[3])
         grad[3] += dr_t
         per_t = np.empty(per.size + 1)
         per_t[:-1] = per
@@ -373,6 +371,12 @@ class SplineProfileLaw(ProfileLaw):
         result = (float(per.sum() + r_t), per_t, grad)
         self._range_memo = (key, result)
         return result
+
+    def _transition_range(self, d4: float) -> tuple[float, float]:
+        """(R_T, dR_T/dD4) of the transition from node 4 at drag ``d4`` (eq. 90, E4 moving with D4)."""
+        t = self.terminal
+        e4, de4 = self.e4(d4)
+        return transition_range_and_derivative(d4, e4, de4, t.drag_mps2, t.energy_jpkg)
 
     # --- correction ------------------------------------------------------------------------
     def groups(self, phase: Phase, speed: float) -> list[tuple[np.ndarray, tuple[int, ...]]]:
@@ -499,14 +503,12 @@ class SplineProfileLaw(ProfileLaw):
         on 1/R(s), nearly linear in the shift s where R (an integral of 1/D) is not (Newton on R overshoots a
         shift that lowers the drag: 5-6 iterations against 2-3). Returns the predicted range of the result."""
         lo, hi = self._bounds(u, speed)
-        t, base, shift = self.terminal, self.d.copy(), 0.0
+        base, shift = self.d.copy(), 0.0
         along = self.quadrature.along(base, u, min(speed, self.speeds[13]), part)
 
         def range_and_slope(s: float) -> tuple[float, float]:
-            d4 = float(base[3] + s * u[3])
             r, sens = along(s)
-            e4, de4 = self.e4(d4)
-            r_t, dr_t = transition_range_and_derivative(d4, e4, de4, t.drag_mps2, t.energy_jpkg)
+            r_t, dr_t = self._transition_range(float(base[3] + s * u[3]))
             return r + r_t, sens + dr_t * float(u[3])
 
         r, sens = range_and_slope(shift)

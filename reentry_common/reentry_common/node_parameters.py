@@ -153,7 +153,7 @@ def describe(
         raise TypeError(f"unsupported parameter type {kind.__name__} (default {default!r})")
     if kind is list and not default:  # rclpy types a declared [] as a byte array (ros2/rclpy#912), as rclpy_compat does
         raise TypeError(f"a list parameter needs a non-empty default: rclpy would declare {description!r} a byte array")
-    element = str if kind is list and default and all(isinstance(v, str) for v in default) else float
+    element = str if kind is list and all(isinstance(v, str) for v in default) else float
     spec = ParameterSpec(
         description,
         kind,

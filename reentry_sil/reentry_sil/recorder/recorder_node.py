@@ -30,6 +30,11 @@ _TIME = struct.Struct("<iI")
 _RECORD_QOS = qos.QoSProfile(history=qos.HistoryPolicy.KEEP_ALL, depth=1000)
 
 
+def _offered_qos(t) -> QosProfile:
+    """The bag's record of what the contract's publisher of ``t`` offers (``topics.publisher_qos``)."""
+    return QosProfile(history="keep_all", depth=t.depth)
+
+
 def cdr_stamp_ns(cdr: bytes) -> int:
     """The leading builtin_interfaces/Time of a little-endian CDR message, in ns."""
     if cdr[1] != 1:
@@ -47,7 +52,7 @@ class PublishTap:
         self.writer = BagWriter(Path(bag_dir), run_info=run_info or {}, attachments=attachments or {})
         self._topics = {t.name for t in TOPICS}
         for t in TOPICS:
-            self.writer.add_topic(t.name, t.type, QosProfile(history="keep_all", depth=t.depth))
+            self.writer.add_topic(t.name, t.type, _offered_qos(t))
 
     def __call__(self, topic_name, typename, cdr, qos, source_timestamp_ns):
         if topic_name in self._topics:
@@ -86,7 +91,7 @@ class RecorderNode(Node):
         self.last_message_at = time.monotonic()
         self._last_stamp_ns = dict.fromkeys((t.name for t in TOPICS), -1)
         for t in TOPICS:
-            self.writer.add_topic(t.name, t.type, QosProfile(history="keep_all", depth=t.depth))
+            self.writer.add_topic(t.name, t.type, _offered_qos(t))
             self.create_subscription(message_type(t.type), t.name,
                                      lambda data, name=t.name: self._record(name, data), _RECORD_QOS, raw=True)
 

@@ -79,7 +79,7 @@ def _max_bank_rate_deg_s(points: Sequence[FlightPoint], gnc_step_s: float) -> fl
 
 
 _LIMIT_NAMES = {"heat_flux_wpm2": ("heat-flux", 1e-3, "kW/m^2"), "dynamic_pressure_pa": ("dynamic-pressure", 1.0, "Pa"),
-                "load_factor_g": ("load-factor", 1.0, "g"), "bank_rate_deg_s": ("bank-rate", 1.0, "deg/s")}
+                "load_factor_g": ("load-factor", 1.0, "g")}  # the corridor limits a phrase names
 
 
 def corridor_peaks(points: Sequence[FlightPoint]) -> dict[str, float]:
