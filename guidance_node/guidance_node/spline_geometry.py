@@ -97,7 +97,8 @@ def mode_node_drags(mode: str, corridor: GuidanceCorridor, speeds: np.ndarray, t
         else:  # HFP nodes equidistant from the ceiling (L2143-L2147; the distance at V11, design note 3.2)
             d[10:] = ceil[10:] + (eq[10] - ceil[10])
     elif mode in ("far_from_dynamic_pressure", "far_from_load_factor"):
-        # Shallow (L2108-L2138): node 4 just above the terminal drag, S nodes stepping down, floored at the ceiling.
+        # Shallow (L2108-L2138): node 4 just above the terminal drag, S nodes stepping down, floored at the ceiling;
+        # node 6 from twice the equidistant increment, node 9 half-way to the ceiling, nodes 7-8 in proportion.
         d[3] = terminal_drag_mps2 + params.spline_node4_rise_shallow_g * G0
         d[4:10] = np.maximum(_descending_from(d[3], params.spline_node_step_shallow_g * G0,
                                               params.spline_node_step_shallow_g * G0, 6), ceil[4:10])
@@ -107,6 +108,9 @@ def mode_node_drags(mode: str, corridor: GuidanceCorridor, speeds: np.ndarray, t
         for k in (6, 7):  # nodes 7, 8 in proportion to the equidistant increments
             frac = (eq[k] - eq[k - 1]) / span_eq if span_eq != 0.0 else 1.0 / 3.0
             d[k] = d[k - 1] + frac * (d[8] - d[5])
+        # Node 10 (unspecified in the thesis) half-way to the ceiling as node 9, not on the ceiling: a dip there
+        # between nodes 9 and 11 made the connection a valley near the ceiling that the vehicle overshot.
+        d[9] = max(d[9], 0.5 * (ceil[9] + eq[9]))
     elif mode != "equidistant":
         raise ValueError(f"unknown spline mode {mode!r}")
     return d

@@ -90,7 +90,8 @@ def test_range_derivatives_equal_finite_differences(model):
 def test_mode_nodes_follow_the_thesis_rules_and_lie_within_the_limitations(model, mode):
     """Thesis 4.1: equidistant nodes are the corridor's middle (eq. 84); far-from-ceiling modes make a
     quasi-flat straight line (node 5 0.005 g below node 4, then 0.001 g per node); the shallow modes
-    start 0.001 g above the terminal drag (never below 1.001 Df); every node lies within the limitations."""
+    start 0.001 g above the terminal drag (never below 1.001 Df) and hold nodes 9-10 half-way between the
+    ceiling and the corridor's middle; every node lies within the limitations."""
     law = law_for(model, mode)
     v, d, lim = law.speeds, law.d, law.limits
     assert np.all(d[3:] >= lim.lower_at(v[3:]) - 1e-9) and np.all(d[3:] <= lim.upper_at(v[3:]) + 1e-9)
@@ -109,6 +110,10 @@ def test_mode_nodes_follow_the_thesis_rules_and_lie_within_the_limitations(model
     else:
         df = law.terminal.drag_mps2  # node 4 never below 1.001 Df (c > 0)
         assert d[3] == pytest.approx(max(df + 0.001 * G0, lim.lower_at(v[3]), 1.001 * df), rel=1e-9)
+        # Nodes 9 and 10 half-way between the ceiling and the equidistant node (node 10: the project's reading,
+        # the thesis leaves it open), so the straight line meets the connection without a dip to the ceiling.
+        ceiling = np.interp(v[8:10], c.velocity_mps, c.ceiling_drag_mps2)
+        np.testing.assert_allclose(d[8:10], 0.5 * (ceiling + mid[8:10]), rtol=1e-12)
 
 
 @pytest.fixture(scope="module")
@@ -229,7 +234,7 @@ def test_kept_rows_after_moving_node_14_equal_rows_built_afresh(model):
 @pytest.mark.parametrize("mode, range_to_go_km, heat_flux_peak_only", [
     ("far_from_ceiling", 3600.0, True),  # high profile, far target: nodes 11-13 down
     ("far_from_dynamic_pressure", 2300.0, True),  # near target: nodes 11-13 up
-    ("far_from_dynamic_pressure", 4500.0, False),  # node 10 on the lower limitation: nodes 4-13 down
+    ("far_from_dynamic_pressure", 4500.0, False),  # nodes 4-5 on the lower limitation: nodes 4-13 down
 ])
 def test_handover_translation_reaches_the_range_to_go_past_the_straight_line_limits(model, mode, range_to_go_km,
                                                                                     heat_flux_peak_only):
@@ -299,7 +304,7 @@ def test_toward_the_lower_limitation_the_straight_line_goes_onto_it_before_the_h
 
 
 def test_a_blocked_rigid_group_moves_its_free_nodes_toward_the_limitation(model):
-    """The shallow mode rests nodes 4 and 10 on the lower limitation, so the heat-flux-peak phase's rigid shift
+    """The shallow mode rests nodes 4 and 5 on the lower limitation, so the heat-flux-peak phase's rigid shift
     of nodes 4-10 cannot go down. Asked for 100 km more range, the step passes to the nodes whose lowering adds
     range: those on the limitation stay, node 9 is not lowered (with not-a-knot splines lowering it bends the
     connection up: here dR/dd9 > 0), the moved ones move by one fraction of their distance to the limitation,
@@ -315,10 +320,10 @@ def test_a_blocked_rigid_group_moves_its_free_nodes_toward_the_limitation(model)
     law._translated = True  # past the handover: the per-step correction
     before, r0 = law.d.copy(), law.predict_range(nav.speed_mps, energy)
     lower = law.limits.lower_at(law.speeds)
-    assert before[3] == pytest.approx(lower[3]) and before[9] == pytest.approx(lower[9])
+    assert before[3] == pytest.approx(lower[3]) and before[4] == pytest.approx(lower[4])
     law.correct(Phase.HEAT_FLUX_PEAK, nav.speed_mps, energy, r0 + 100_000.0)
     moved = law.d[3:10] - before[3:10]
-    assert moved[0] == 0.0 and moved[6] == 0.0  # nodes 4 and 10 stay on the limitation
+    assert moved[0] == 0.0 and moved[1] == 0.0  # nodes 4 and 5 stay on the limitation
     assert moved[5] >= 0.0  # node 9 is not lowered (that would shorten the range)
     down = moved < 0.0
     assert down.sum() >= 3
