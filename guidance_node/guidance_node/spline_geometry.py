@@ -24,6 +24,7 @@ import numpy as np
 from reentry_common.earth import STANDARD_GRAVITY_MPS2 as G0
 
 from .drag_model import DragModel, GuidanceCorridor
+from .spline_parameters import SHALLOW_MODES
 
 __all__ = ["NODE_COUNT", "heat_flux_end_speed", "mach_speed_on_curve", "node_speeds", "equidistant_drags",
            "mode_node_drags", "Limitations", "limitations"]
@@ -96,7 +97,7 @@ def mode_node_drags(mode: str, corridor: GuidanceCorridor, speeds: np.ndarray, t
             d[10:] = eq[10:] + 0.5 * (up[8] - eq[8])
         else:  # HFP nodes equidistant from the ceiling (L2143-L2147; the distance at V11, design note 3.2)
             d[10:] = ceil[10:] + (eq[10] - ceil[10])
-    elif mode in ("far_from_dynamic_pressure", "far_from_load_factor"):
+    elif mode in SHALLOW_MODES:
         # Shallow (L2108-L2138): node 4 just above the terminal drag, S nodes stepping down, floored at the ceiling;
         # node 6 from twice the equidistant increment, node 9 half-way to the ceiling, nodes 7-8 in proportion.
         d[3] = terminal_drag_mps2 + params.spline_node4_rise_shallow_g * G0
@@ -151,7 +152,7 @@ def limitations(mode: str, corridor: GuidanceCorridor, node_v: np.ndarray, param
     hfp = v >= node_v[10]
     if mode == "far_from_heat_flux":
         up_g[hfp] = params.spline_upper_margin_far_from_heat_flux_g
-    elif mode in ("far_from_dynamic_pressure", "far_from_load_factor"):
+    elif mode in SHALLOW_MODES:
         up_g[~hfp] = params.spline_upper_margin_far_from_pressure_load_g
     upper = np.maximum(up - np.minimum(up_g * G0, cap), lower)
     return Limitations(v, lower, upper)

@@ -15,10 +15,11 @@ from dataclasses import dataclass
 
 from reentry_common.node_parameters import NodeParameters, describe
 
-__all__ = ["SPLINE_MODES", "SplineProfileParameters"]
+__all__ = ["SHALLOW_MODES", "SPLINE_MODES", "SplineProfileParameters"]
 
 SPLINE_MODES = ("equidistant", "far_from_ceiling", "far_from_dynamic_pressure", "far_from_load_factor",
                 "far_from_heat_flux")
+SHALLOW_MODES = ("far_from_dynamic_pressure", "far_from_load_factor")  # one profile (thesis L2108): "shallow"
 
 
 def _gain(default: float, what: str, source: str) -> float:

@@ -204,7 +204,7 @@ class SplineProfileLaw(ProfileLaw):
         self._set_speeds(v)
         self.c = self._slope_through_node4()
         self.profile = self.initial_profile = self._snapshot()
-        self._steps_since_build = 0
+        self._built_this_step = True  # the build's step is busy: the limit rows wait for the next one
 
     def _start_at(self, speed: float, drag: float) -> None:
         """End of pre-entry: node 14 becomes the vehicle's point (thesis L2902-L2904: "the first node is
@@ -288,9 +288,9 @@ class SplineProfileLaw(ProfileLaw):
             self._integrate_heat_load(nav)
         if previous == Phase.PRE_ENTRY and phase != Phase.PRE_ENTRY:
             self._start_at(speed, nav.drag_mps2)
-        elif phase == Phase.PRE_ENTRY and self._steps_since_build:
+        elif phase == Phase.PRE_ENTRY and not self._built_this_step:
             self._fill_limit_rows()  # the build's deferred rows, in a pre-entry step (no correction: spare time)
-        self._steps_since_build += 1
+        self._built_this_step = False
         if phase == Phase.TRANSITION and previous != Phase.TRANSITION:
             slope = (self.d[3] - t.drag_mps2) / max(energy - t.energy_jpkg, 1.0)
             self.c = clamp(slope, p.transition_slope_min, self._slope_max(speed))

@@ -116,6 +116,16 @@ def test_mode_nodes_follow_the_thesis_rules_and_lie_within_the_limitations(model
         np.testing.assert_allclose(d[8:10], 0.5 * (ceiling + mid[8:10]), rtol=1e-12)
 
 
+def test_the_two_shallow_modes_are_one_profile(model):
+    """Thesis L2108: "the reference profile is the same for the two cases" (far from the g-load limit, far from
+    the dynamic-pressure limit), and their stringent upper limitations are both 0.15 g (L2196-L2203). Checked:
+    the same nodes and the same limitations bit for bit, so one mode's sweeps and Monte Carlo hold for both."""
+    q, n = law_for(model, "far_from_dynamic_pressure"), law_for(model, "far_from_load_factor")
+    assert np.array_equal(q.speeds, n.speeds) and np.array_equal(q.d, n.d)
+    assert np.array_equal(q.limits.lower_mps2, n.limits.lower_mps2)
+    assert np.array_equal(q.limits.upper_mps2, n.limits.upper_mps2)
+
+
 @pytest.fixture(scope="module")
 def flight():
     """The IXV case flown closed loop with the spline profile (equidistant), pre-entry bank 16 deg."""
