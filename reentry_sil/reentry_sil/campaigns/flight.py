@@ -115,9 +115,9 @@ def place_in_band(setup: FlightSetup, mapping: dict, band_fraction: float) -> tu
 
     r = reach(setup)
     lo, hi = r.band.accepted_km
-    if not lo < hi:
+    if r.band.accepted_empty:
         raise TargetOutOfReach(f"target out of reach: the guidance band {r.band.min_range_km:.1f} to "
-                               f"{r.band.max_range_km:.1f} km leaves nothing less {r.band.margin_km:g} km", r)
+                               f"{r.band.max_range_km:.1f} km accepts {r.accepted_text()}", r)
     t = aimed_at(setup, lo + band_fraction * (hi - lo)).scenario.target
     target = {**mapping["target"], "latitude_deg": math.degrees(t.latitude_rad),
               "longitude_deg": math.degrees(t.longitude_rad)}

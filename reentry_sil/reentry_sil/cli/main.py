@@ -190,15 +190,16 @@ def _cmd_footprint(args) -> int:
         raise ConfigError(f"{scenario.source}: {exc}") from None
     fp, desired = bands.footprint, scenario.range_to_target_m / 1000.0
     lo, hi = bands.band.accepted_km
+    inside = not bands.band.accepted_empty and lo <= desired <= hi
     data = {"scenario": {"name": scenario.name, "file": scenario.source, "range_to_target_km": desired},
             "vehicle": {"name": vehicle.name, "file": vehicle.source}, **_footprint_dict(fp), **bands.as_dict(),
-            "target_inside": lo <= desired <= hi, "wall_time_s": time.perf_counter() - t0}
+            "target_inside": inside, "wall_time_s": time.perf_counter() - t0}
     path = write_report(data, args.out, "footprint.json")
     print(f"footprint of {scenario.name}: physical {fp.min_range_km:.1f} km (steep, pre-entry bank "
           f"{fp.steep.pre_entry_bank_deg:.0f} deg) to {fp.max_range_km:.1f} km (shallow, pre-entry bank "
           f"{fp.shallow.pre_entry_bank_deg:.0f} deg); the guidance flies {bands.band.min_range_km:.1f} to "
-          f"{bands.band.max_range_km:.1f} km and accepts {lo:.1f} to {hi:.1f} km; target at {desired:.1f} km "
-          f"({'accepted' if lo <= desired <= hi else 'refused'})")
+          f"{bands.band.max_range_km:.1f} km and accepts {bands.accepted_text()}; target at {desired:.1f} km "
+          f"({'accepted' if inside else 'refused'})")
     print(f"footprint: {path}")
     return 0
 

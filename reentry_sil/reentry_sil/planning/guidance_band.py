@@ -18,12 +18,17 @@ ground's view of the run, each flight with its own pre-entry sweep, as a run wou
    that flight misses the spec (range, miss distance, terminal state, limits: an edge flight has
    neither the range authority nor, with the bank near wings-level, the lateral authority to
    remove a heading offset), the accepted edge moves inward by ``_EDGE_STEP`` of the band, up to
-   ``_EDGE_TRIES`` times. So `run` never accepts a target at an edge it has not flown to the spec.
+   ``_EDGE_TRIES`` times and never past the other edge. If no try meets the spec the accepted band
+   is empty and every target from the entry point is refused. So `run` never accepts a target at
+   an edge it has not flown to the spec. (Until the seventh session the fifth try was kept even when
+   it missed: 67 of the 146 flown entries of the 300-entry equidistant sweep of seed 61 took that
+   fifth try at the near edge.)
 
 The range flown is the great-circle distance from the entry point to the terminal point.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
 from reentry_common.earth import destination_point, initial_bearing_rad
@@ -36,7 +41,7 @@ __all__ = ["GuidanceBand", "aimed_at", "guidance_band"]
 
 _FAR_KM = 20_000.0  # beyond any entry's reach: the correction keeps asking for range
 _NEAR_TRIES = 6  # near-edge aims: the physical near edge, then out by a tenth of the physical band each
-_EDGE_TRIES = 5  # accepted-edge checks: the band less its margin, then inward by _EDGE_STEP of the band each
+_EDGE_TRIES = 12  # accepted-edge checks: the band less its margin, then inward by _EDGE_STEP of the band each
 _EDGE_STEP = 0.04
 
 
@@ -48,12 +53,17 @@ class GuidanceBand:
     near_stop_reason: str
     far_stop_reason: str
     accepted_min_km: float  # the nearest target flown to the spec (the band's near edge + margin, or inward)
-    accepted_max_km: float  # the farthest target flown to the spec
+    accepted_max_km: float  # the farthest target flown to the spec (both NaN: none was, the band is empty)
 
     @property
     def accepted_km(self) -> tuple[float, float]:
         """The targets accepted: the band less the margin at each end, each end flown to the spec."""
         return self.accepted_min_km, self.accepted_max_km
+
+    @property
+    def accepted_empty(self) -> bool:
+        """No target of this entry point is accepted (no edge try met the spec, or the margins overlap)."""
+        return not self.accepted_min_km < self.accepted_max_km
 
 
 def aimed_at(setup: FlightSetup, distance_km: float) -> FlightSetup:
@@ -82,14 +92,16 @@ def _fly(setup: FlightSetup, distance_km: float) -> _Flown:
     return _Flown(terminal["range_flown_km"], result.stop_reason, over, bool(terminal["meets_spec"]))
 
 
-def _accepted_edge(setup: FlightSetup, start_km: float, inward_km: float) -> float:
-    """The first of ``start_km``, ``start_km + inward_km``, ... flown to the spec (the last tried if none)."""
-    km = start_km
+def _accepted_edge(setup: FlightSetup, start_km: float, inward_km: float, limit_km: float) -> float:
+    """The first of ``start_km``, ``start_km + inward_km``, ... (not past ``limit_km``) flown to the spec; NaN if
+    none was."""
     for i in range(_EDGE_TRIES):
         km = start_km + i * inward_km
-        if _fly(setup, km).meets_spec:
+        if (km - limit_km) * inward_km > 0.0:
             break
-    return km
+        if _fly(setup, km).meets_spec:
+            return km
+    return math.nan
 
 
 def guidance_band(setup: FlightSetup, physical_min_km: float, physical_max_km: float | None = None) -> GuidanceBand:
@@ -107,6 +119,6 @@ def guidance_band(setup: FlightSetup, physical_min_km: float, physical_max_km: f
     lo, hi = near.range_km + margin, far.range_km - margin
     if lo < hi:
         inward = _EDGE_STEP * (hi - lo)
-        lo = _accepted_edge(setup, lo, inward)
-        hi = _accepted_edge(setup, hi, -inward)
+        lo = _accepted_edge(setup, lo, inward, hi)
+        hi = _accepted_edge(setup, hi, -inward, lo) if math.isfinite(lo) else math.nan
     return GuidanceBand(near.range_km, far.range_km, margin, near_stop, far.stop_reason, lo, hi)

@@ -26,13 +26,24 @@ class Reach:
 
     def as_dict(self) -> dict:
         lo, hi = self.band.accepted_km
+        empty = self.band.accepted_empty
         return {"min_range_km": self.footprint.min_range_km, "max_range_km": self.footprint.max_range_km,
                 "guidance_min_range_km": self.band.min_range_km, "guidance_max_range_km": self.band.max_range_km,
-                "accepted_min_range_km": lo, "accepted_max_range_km": hi,
+                "accepted_min_range_km": None if empty else lo, "accepted_max_range_km": None if empty else hi,
                 "guidance_band_width_ratio": (self.band.max_range_km - self.band.min_range_km)
                 / (self.footprint.max_range_km - self.footprint.min_range_km),
-                "accepted_band_width_ratio": max(0.0, hi - lo)
+                "accepted_band_width_ratio": 0.0 if empty else (hi - lo)
                 / (self.footprint.max_range_km - self.footprint.min_range_km)}
+
+    def accepted_text(self) -> str:
+        """The accepted band in words: "4848.0 to 9343.0 km", or why it is empty."""
+        b = self.band
+        if b.max_range_km - b.min_range_km <= 2.0 * b.margin_km:
+            return f"no range (the band is narrower than its {b.margin_km:g} km margin at each end)"
+        if b.accepted_empty:
+            return "no range (no target near the band's edges was flown to the spec)"
+        lo, hi = self.band.accepted_km
+        return f"{lo:.1f} to {hi:.1f} km"
 
 
 class TargetOutOfReach(ConfigError):
@@ -58,10 +69,10 @@ def check_reach(setup: FlightSetup) -> Reach:
     r = reach(setup)
     desired = setup.scenario.range_to_target_m / 1000.0
     lo, hi = r.band.accepted_km
-    if not lo <= desired <= hi:
+    if r.band.accepted_empty or not lo <= desired <= hi:
         raise TargetOutOfReach(
-            f"target out of reach: the desired range is {desired:.1f} km but the guidance reaches {lo:.1f} to "
-            f"{hi:.1f} km from this entry point (guidance band {r.band.min_range_km:.1f} to "
+            f"target out of reach: the desired range is {desired:.1f} km but the guidance reaches "
+            f"{r.accepted_text()} from this entry point (guidance band {r.band.min_range_km:.1f} to "
             f"{r.band.max_range_km:.1f} km, less {r.band.margin_km:g} km and the edges not flown to the spec; "
             f"physical footprint "
             f"{r.footprint.min_range_km:.1f} to {r.footprint.max_range_km:.1f} km)", r)

@@ -112,6 +112,38 @@ def test_the_band_search_moves_the_near_aim_out_and_the_accepted_edges_in(repo, 
     assert band.accepted_max_km == pytest.approx(7950.0 - 0.08 * width)  # the first inward step <= 7800 km
 
 
+def test_no_edge_flown_to_the_spec_leaves_the_accepted_band_empty_and_refuses_in_one_line(repo, monkeypatch):
+    """The search logic alone (stand-in flights): when no accepted-edge try meets the spec the near edge stops at
+    the far one (never past it), the accepted band is empty, and `run`'s check and a sweep's placement refuse
+    every target in one line naming both bands; the earlier rule kept the last failed try as the edge."""
+    import reentry_sil.planning.guidance_band as gb
+    from reentry_sil.planning import reach as reach_module
+    from reentry_sil.planning.reach import TargetOutOfReach, check_reach
+
+    aims = []
+
+    def fake(setup, km):
+        aims.append(km)
+        return gb._Flown(min(km, 8000.0), "mach_trigger", [], False)
+
+    monkeypatch.setattr(gb, "_fly", fake)
+    setup = FlightSetup.from_files(repo / "scenarios" / "ixv_nominal.yaml")
+    band = gb.guidance_band(setup, 4000.0, 9000.0)
+    near_tries = aims[2:]
+    assert len(near_tries) == gb._EDGE_TRIES and max(near_tries) <= 7950.0
+    assert band.accepted_empty and math.isnan(band.accepted_min_km)
+    fp = type("Footprint", (), {"min_range_km": 4000.0, "max_range_km": 9000.0})()
+    r = reach_module.Reach(fp, band)
+    assert r.as_dict()["accepted_band_width_ratio"] == 0.0 and r.as_dict()["accepted_min_range_km"] is None
+    monkeypatch.setattr(reach_module, "reach", lambda s: r)
+    with pytest.raises(TargetOutOfReach) as exc:
+        check_reach(setup)
+    message = str(exc.value)
+    assert "\n" not in message and "no target near the band's edges was flown to the spec" in message
+    with pytest.raises(TargetOutOfReach):
+        place_in_band(setup, {"target": {}}, 0.5)
+
+
 def test_envelope_report_names_geometries_and_refuses_a_missing_table_in_one_line(repo, tmp_path):
     """scripts/envelope_report.py: an entry point 270 deg from the target flies east (course 90 deg), 0 deg south,
     90 deg west, 180 deg north; a folder without a table is one error line, exit 2."""
