@@ -3,7 +3,9 @@
 ==============  ======================================  =========================================
 phase           entered when                            corrected each step
 ==============  ======================================  =========================================
-heat_rate       q >= 478.8 Pa                           D0 (bounded), then C1 (|dC1| <= 0.4); V2
+heat_rate       q >= 478.8 Pa                           D0 (bounded), then C1 (|dC1| <= 0.4); V2;
+                                                        at its first step, repeated without the C1
+                                                        step limit until R_pred = R_togo
 constant_drag   V <= V2 + 300 m/s                       D0 (|dD0| per step bounded)
 transition      V <= V3 = 2000 m/s                      c (|dc| per step bounded, c_min..c_max(V))
 ==============  ======================================  =========================================
@@ -13,7 +15,12 @@ position to the target (thesis eq. 76), R_pred the closed-form range of the refe
 current state to the terminal point (thesis Table 20). A constant term k_i of a segment is
 corrected with ``dk = dR / (dR/dk)`` (thesis eq. 80-82); every ``dR/dk`` is negative, so a
 target too far lowers the drag. Bounds keep the corrected segment inside the corridor (thesis
-Fig. 48-50, evaluated on the corridor grid over the rest of the segment). The profile's curves:
+Fig. 48-50, evaluated on the corridor grid over the rest of the segment). At the first closed-loop step
+the heat-rate correction is repeated without its per-step C1 limit until the predicted range is the range
+to go (issue 13's "first profile from the range to go"): the initial mid-corridor profile is 800-1600 km
+off at the end of pre-entry whatever the bank, and the flight no longer starts by absorbing that over
+its first 4-6 steps. The pre-entry sweep's score, the initial profile's error there, is unchanged.
+The profile's curves:
 :mod:`guidance_node.reference_profile`; its ranges: :mod:`guidance_node.range_prediction`; its
 bounds: :mod:`guidance_node.profile_bounds`.
 """
@@ -39,6 +46,9 @@ from .reference_profile import ReferenceProfile, build_reference_profile, heat_r
 
 __all__ = ["ShuttleProfileLaw"]
 
+_HANDOVER_ITERATIONS = 8  # repetitions of the heat-rate correction at the first closed-loop step
+_HANDOVER_TOLERANCE_M = 50.0  # ... until the predicted range is this close to the range to go
+
 
 class ShuttleProfileLaw(ProfileLaw):
     """Heat-rate quadratic, constant drag and energy-linear transition, corrected per phase."""
@@ -52,6 +62,7 @@ class ShuttleProfileLaw(ProfileLaw):
         self.profile: ReferenceProfile | None = None
         self.initial_profile: ReferenceProfile | None = None
         self._e3_cache: tuple[float, float] | None = None
+        self._solved_at_handover = False
 
     # --- the interface ---------------------------------------------------------------------
     def build(self, nav: NavigationState) -> None:
@@ -86,7 +97,10 @@ class ShuttleProfileLaw(ProfileLaw):
         return self._predicted_range(self.profile, speed, energy)
 
     def correct(self, phase: Phase, speed: float, energy: float, range_to_go: float) -> None:
-        if phase == Phase.HEAT_RATE:
+        if phase == Phase.HEAT_RATE and not self._solved_at_handover:
+            self._solved_at_handover = True
+            self.profile = self._solve_heat_rate(self.profile, speed, energy, range_to_go)
+        elif phase == Phase.HEAT_RATE:
             self.profile = self._correct_heat_rate(self.profile, speed, energy, range_to_go)
         elif phase == Phase.CONSTANT_DRAG:
             self.profile = self._correct_constant_drag(self.profile, speed, energy, range_to_go)
@@ -167,7 +181,21 @@ class ShuttleProfileLaw(ProfileLaw):
             p.transition_slope_min,
             p.transition_slope_max,
         )[1]
-    def _correct_heat_rate(self, profile: ReferenceProfile, speed: float, energy: float, range_to_go: float):
+    def _solve_heat_rate(self, profile: ReferenceProfile, speed: float, energy: float, range_to_go: float):
+        """The first closed-loop step: the heat-rate correction without its C1 step limit, repeated until the
+        predicted range is within ``_HANDOVER_TOLERANCE_M`` of the range to go or C1 and D0 rest on their bounds
+        (Newton on the exact dR/dC1, then dR/dD0; 2-4 repetitions)."""
+        for _ in range(_HANDOVER_ITERATIONS):
+            if abs(range_to_go - self._predicted_range(profile, speed, energy)) < _HANDOVER_TOLERANCE_M:
+                break
+            corrected = self._correct_heat_rate(profile, speed, energy, range_to_go, c1_step_max=math.inf)
+            if corrected == profile:
+                break
+            profile = corrected
+        return profile
+
+    def _correct_heat_rate(self, profile: ReferenceProfile, speed: float, energy: float, range_to_go: float,
+                           c1_step_max: float | None = None):
         """Heat-rate phase: C1 corrects the range; D0 is a reserve used only while C1 is on a bound.
 
         The thesis (Fig. 51) corrects D0 first and C1 with the rest, which parks D0 on a corridor
@@ -183,6 +211,7 @@ class ShuttleProfileLaw(ProfileLaw):
         V2 (where the quadratic meets D0) is recomputed after each change (design note 2.7).
         """
         p = self.params
+        c1_step_max = p.heat_rate_c1_step_max_mps2 if c1_step_max is None else c1_step_max
         v3 = profile.constant_drag_end_speed_mps
 
         def junction(prof: ReferenceProfile) -> ReferenceProfile:
@@ -212,7 +241,7 @@ class ShuttleProfileLaw(ProfileLaw):
         c1_max = max(c1_min, c1_max)
         c1 = profile.c1
         if sens < 0.0:
-            c1_step = clamp(dr / sens, -p.heat_rate_c1_step_max_mps2, p.heat_rate_c1_step_max_mps2)
+            c1_step = clamp(dr / sens, -c1_step_max, c1_step_max)
             c1 = clamp(c1 + c1_step, c1_min, c1_max)
         on_bound = (c1 <= c1_min and dr > 0.0) or (c1 >= c1_max and dr < 0.0)
         profile = junction(profile.replace(c1=c1))

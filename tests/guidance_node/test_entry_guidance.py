@@ -10,7 +10,7 @@ from guidance_node.entry_guidance import EntryGuidance, GuidanceTarget, Phase, b
 from guidance_node.navigation_state import NavigationState
 from guidance_node.parameters import GuidanceParameters
 from guidance_node.profile_bounds import heat_rate_c1_bounds
-from reentry_common.earth import great_circle_range_m
+from reentry_common.earth import destination_point, great_circle_range_m, initial_bearing_rad
 from reentry_common.vehicle import load_vehicle
 
 TARGET = GuidanceTarget(math.radians(3.2721), math.radians(-123.1265), 26_000.0, 1.5)
@@ -47,7 +47,8 @@ def test_pre_entry_ends_at_a_pull_out_with_drag_below_478_pa(model):
 
 
 def test_range_too_long_lowers_the_reference_and_the_bounds_hold(model):
-    """R_togo > R_pred: C1 decreases (dR/dC1 < 0, thesis eq. 81), at most 0.4 per step, never below its bound."""
+    """R_togo > R_pred: C1 decreases (dR/dC1 < 0, thesis eq. 81), at most 0.4 per step after the first closed-loop
+    step (which solves for the range to go), never below its bound."""
     p = GuidanceParameters()
     g = EntryGuidance(p, model, TARGET)
     g.update(nav(7434.85, 120e3, 1.0))
@@ -64,6 +65,29 @@ def test_range_too_long_lowers_the_reference_and_the_bounds_hold(model):
                                     p.upper_limit_margin_mps2, p.heat_rate_ceiling_margin_mps2)
     assert out.profile.c1 >= c1_min - 1e-9
     assert out.profile.heat_rate_drag_mps2(7300.0) < g.initial_profile.heat_rate_drag_mps2(7300.0)
+
+
+def test_the_first_closed_loop_step_solves_the_profile_for_the_range_to_go(model):
+    """Issue 13's first profile from the range to go: the initial mid-corridor profile is hundreds of km off at the
+    end of pre-entry; the first heat-rate step repeats the correction without its C1 step limit, so the same state
+    one step later sees less than 50 m of range error (the great-circle range to go against the profile's closed
+    form), with C1 still inside its corridor bounds; before this change the 0.4 m/s^2 step limit left >100 km."""
+    p = GuidanceParameters()
+    g = EntryGuidance(p, model, TARGET)
+    g.update(nav(7434.85, 120e3, 1.0))
+    bearing = initial_bearing_rad(*EIP, TARGET.latitude_rad, TARGET.longitude_rad)
+    lat, lon = destination_point(*EIP, bearing, 2_000_000.0)  # pre-entry flies ~2000 km at nearly entry speed
+    heading = math.degrees(initial_bearing_rad(lat, lon, TARGET.latitude_rad, TARGET.longitude_rad))
+    state = nav(7300.0, 78e3, 600.0, lat=lat, lon=lon, heading=heading)
+    first = g.update(state)
+    assert first.range_error_m > 1_000_000.0
+    second = g.update(state)
+    assert abs(second.range_error_m) < 50.0
+    pr = second.profile
+    c1_min, c1_max = heat_rate_c1_bounds(model.corridor, pr.c1, pr.c2, pr.c3, pr.heat_rate_junction_speed_mps,
+                                         7300.0, p.upper_limit_margin_mps2, p.heat_rate_ceiling_margin_mps2)
+    assert c1_min - 1e-9 <= pr.c1 <= c1_max + 1e-9
+    assert abs(first.profile.c1 - g.initial_profile.c1) > p.heat_rate_c1_step_max_mps2
 
 
 def test_phase_sequence_by_speed(model):

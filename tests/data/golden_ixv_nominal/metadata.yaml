@@ -2,7 +2,7 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 1210535744340
+    nanoseconds: 1210585078916
   starting_time:
     nanoseconds_since_epoch: 0
   message_count: 13332
@@ -12,7 +12,7 @@ rosbag2_bagfile_information:
         type: rosgraph_msgs/msg/Clock
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -34,7 +34,7 @@ rosbag2_bagfile_information:
         type: nav_msgs/msg/Odometry
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -56,7 +56,7 @@ rosbag2_bagfile_information:
         type: sensor_msgs/msg/Imu
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -78,7 +78,7 @@ rosbag2_bagfile_information:
         type: nav_msgs/msg/Odometry
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -100,7 +100,7 @@ rosbag2_bagfile_information:
         type: sensor_msgs/msg/Imu
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -122,7 +122,7 @@ rosbag2_bagfile_information:
         type: geometry_msgs/msg/Vector3Stamped
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -144,7 +144,7 @@ rosbag2_bagfile_information:
         type: geometry_msgs/msg/Vector3Stamped
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -166,7 +166,7 @@ rosbag2_bagfile_information:
         type: geometry_msgs/msg/Vector3Stamped
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -188,7 +188,7 @@ rosbag2_bagfile_information:
         type: geometry_msgs/msg/Vector3Stamped
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -210,7 +210,7 @@ rosbag2_bagfile_information:
         type: diagnostic_msgs/msg/DiagnosticArray
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -232,7 +232,7 @@ rosbag2_bagfile_information:
         type: geometry_msgs/msg/Vector3Stamped
         serialization_format: cdr
         offered_qos_profiles:
-          - history: keep_last
+          - history: keep_all
             depth: 10
             reliability: reliable
             durability: volatile
@@ -258,11 +258,11 @@ rosbag2_bagfile_information:
       starting_time:
         nanoseconds_since_epoch: 0
       duration:
-        nanoseconds: 1210535744340
+        nanoseconds: 1210585078916
       message_count: 13332
   custom_data:
     command: scripts/refresh_golden_bag.py
-    git_revision: e113d7f
+    git_revision: f077e3a
     golden: "topics: /clock /sim/odometry /sim/imu /nav/odometry /nav/imu /guidance/drag /guidance/bank /guidance/range /guidance/lateral /guidance/status /control/bank_command"
     mode: in-process
     parameters_file: "parameters.yaml (attachment)"
