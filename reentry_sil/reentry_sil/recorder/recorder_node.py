@@ -20,7 +20,7 @@ from reentry_common.topics import TOPICS
 from reentry_sil.bag import BagWriter, QosProfile
 from reentry_sil.recorder.parameters import RecorderParameters
 
-__all__ = ["RECORDER", "RecorderNode", "PublishTap", "cdr_stamp_ns", "main"]
+__all__ = ["RECORDER", "STOP_CAP_S", "RecorderNode", "PublishTap", "cdr_stamp_ns", "main"]
 
 RECORDER = "reentry_recorder"
 _TIME = struct.Struct("<iI")
@@ -28,6 +28,7 @@ _TIME = struct.Struct("<iI")
 # KEEP_ALL (topics.publisher_qos), so that over zenoh they wait for a recorder that fell behind instead of dropping
 # its samples (tests/reentry_sil/runs/test_node_layer.py, two runs at once on a busy machine).
 _RECORD_QOS = qos.QoSProfile(history=qos.HistoryPolicy.KEEP_ALL, depth=1000)
+STOP_CAP_S = 30.0  # the longest a stop waits for a backlog (the launcher allows 5 s more)
 
 
 def _offered_qos(t) -> QosProfile:
@@ -89,6 +90,7 @@ class RecorderNode(Node):
         self.writer = BagWriter(Path(bag_dir), run_info=run_info or {}, attachments=files,
                                 compression=self.params.compression)
         self.last_message_at = time.monotonic()
+        self._empty_polls = 0
         self._last_stamp_ns = dict.fromkeys((t.name for t in TOPICS), -1)
         for t in TOPICS:
             self.writer.add_topic(t.name, t.type, _offered_qos(t))
@@ -99,22 +101,34 @@ class RecorderNode(Node):
 
     @property
     def complete(self) -> bool:
-        """Every topic has a message of the newest step (as after the plant's last step: each node
-        answers every step, so nothing of the flight is still on its way)."""
+        """Every topic has a message of the same newest step received (after the plant's last step, once the
+        backlog is in: each node answers every step). While a backlog is drained this is also true at every
+        step boundary, so it ends the recording only with a quiet period (:attr:`done`)."""
         stamps = set(self._last_stamp_ns.values())
         return len(stamps) == 1 and -1 not in stamps
 
+    def note_empty_poll(self):
+        """The executor found nothing to take (the recorder's queues are empty at this moment)."""
+        self._empty_polls += 1
+
+    def _quiet(self, seconds: float, polls: int) -> bool:
+        """No message for ``seconds`` and ``polls`` polls in a row found nothing: a recorder starved of the CPU
+        (it runs niced) sees a long gap since its last message although its queues hold a backlog, so the time
+        alone is not quiet."""
+        return time.monotonic() - self.last_message_at > seconds and self._empty_polls >= polls
+
     @property
     def done(self) -> bool:
-        """After a stop request: at once if :attr:`complete`, else once no message came for 0.3 s (a step still
-        on its way is in, and so is a backlog being written), at most 8 s after the request: the bag is closed
-        before the launcher's 10 s for the stop runs out."""
+        """After a stop request: once :attr:`complete` and quiet for 0.5 s (20 empty polls), else once quiet for
+        2 s (a node gone mid-step; 50 empty polls), at most 30 s after the request: the bag is closed before the
+        launcher's 35 s for the stop run out. Until the seventh session a complete step ended it at once: on a
+        machine loaded five times over the recorder drained a backlog of 420 steps and stopped at the first
+        step boundary (the bag ended at 793 s of a 1210 s flight)."""
         if self.stop_requested_at is None:
             return False
-        if self.complete:
+        if time.monotonic() - self.stop_requested_at > STOP_CAP_S:
             return True
-        now = time.monotonic()
-        return now - self.last_message_at > 0.3 or now - self.stop_requested_at > 8.0
+        return self._quiet(0.5, 20) if self.complete else self._quiet(2.0, 50)
 
     def request_stop(self):
         if self.stop_requested_at is None:
@@ -125,6 +139,7 @@ class RecorderNode(Node):
         self.writer.write(topic_name, stamp_ns, bytes(data))
         self._last_stamp_ns[topic_name] = max(stamp_ns, self._last_stamp_ns[topic_name])
         self.last_message_at = time.monotonic()
+        self._empty_polls = 0
 
     def close(self):
         self.writer.close()
@@ -159,6 +174,7 @@ def main(args=None) -> int:
             before = node.writer.message_count
             executor.spin_once(timeout_sec=0.0)
             if node.writer.message_count == before:
+                node.note_empty_poll()
                 time.sleep(0.01)
         return 0
     except ConfigError as exc:

@@ -25,7 +25,7 @@ from pathlib import Path
 import yaml
 
 from reentry_common.topics import CONTROL, GUIDANCE, NAVIGATION, PLANT
-from reentry_sil.recorder.recorder_node import RECORDER
+from reentry_sil.recorder.recorder_node import RECORDER, STOP_CAP_S
 from reentry_sil.runs.in_process import NodeRunResult
 
 __all__ = ["NODE_MODULES", "run_processes", "unique_domain_id"]
@@ -38,6 +38,7 @@ NODE_MODULES = {
 }
 _PR_SET_PDEATHSIG = 1
 RECORDER_NICENESS = 10
+STOP_TIMEOUT_S = STOP_CAP_S + 5.0  # after the plant's exit: the recorder drains its backlog, then closes the bag
 
 
 def _die_with_parent(niceness: int = 0):
@@ -171,7 +172,7 @@ def run_processes(
                 if time.monotonic() > deadline:
                     return _failed(children, t0, f"the run did not finish within {timeout_s:g} s (logs: {logs_dir})")
                 time.sleep(0.02)
-            _stop(children, timeout_s=10.0)  # the recorder drains what is still arriving, then closes the bag
+            _stop(children, timeout_s=STOP_TIMEOUT_S)  # the recorder drains what is still arriving, closes the bag
             failure = None if rc == 0 else f"{PLANT} exited with status {rc}: {plant.last_error_line()}"
             return NodeRunResult(rc, failure, time.perf_counter() - t0, _latency_from_log(plant.log_path))
         except KeyboardInterrupt:
