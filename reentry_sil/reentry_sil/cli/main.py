@@ -189,8 +189,7 @@ def _cmd_footprint(args) -> int:
     except ConfigError as exc:
         raise ConfigError(f"{scenario.source}: {exc}") from None
     fp, desired = bands.footprint, scenario.range_to_target_m / 1000.0
-    lo, hi = bands.band.accepted_km
-    inside = not bands.band.accepted_empty and lo <= desired <= hi
+    inside = bands.band.accepts(desired)
     data = {"scenario": {"name": scenario.name, "file": scenario.source, "range_to_target_km": desired},
             "vehicle": {"name": vehicle.name, "file": vehicle.source}, **_footprint_dict(fp), **bands.as_dict(),
             "target_inside": inside, "wall_time_s": time.perf_counter() - t0}

@@ -65,6 +65,10 @@ class GuidanceBand:
         """No target of this entry point is accepted (no edge try met the spec, or the margins overlap)."""
         return not self.accepted_min_km < self.accepted_max_km
 
+    def accepts(self, range_km: float) -> bool:
+        """Whether a target ``range_km`` away is accepted (inside the accepted band, which is not empty)."""
+        return not self.accepted_empty and self.accepted_min_km <= range_km <= self.accepted_max_km
+
 
 def aimed_at(setup: FlightSetup, distance_km: float) -> FlightSetup:
     """The run with the guidance aimed at the point ``distance_km`` along the great circle to the target."""

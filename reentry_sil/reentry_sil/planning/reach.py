@@ -68,8 +68,7 @@ def check_reach(setup: FlightSetup) -> Reach:
     """:func:`reach`, refusing a target outside the accepted guidance band in one line naming both bands."""
     r = reach(setup)
     desired = setup.scenario.range_to_target_m / 1000.0
-    lo, hi = r.band.accepted_km
-    if r.band.accepted_empty or not lo <= desired <= hi:
+    if not r.band.accepts(desired):
         raise TargetOutOfReach(
             f"target out of reach: the desired range is {desired:.1f} km but the guidance reaches "
             f"{r.accepted_text()} from this entry point (guidance band {r.band.min_range_km:.1f} to "
