@@ -89,7 +89,7 @@ class _Flown:
 def _fly(setup: FlightSetup, distance_km: float) -> _Flown:
     """The guidance aimed ``distance_km`` away, planned and flown on the ground."""
     aimed = aimed_at(setup.on_the_ground(), distance_km)
-    plan = plan_pre_entry_bank(aimed, any_to_spec=True)  # a bank flown to the spec, if any: the band's question
+    plan = plan_pre_entry_bank(aimed)
     result = fly_closed_loop(aimed, pre_entry_bank_rad=plan.bank_rad)
     terminal = closed_loop_terminal(aimed, result)
     over = describe_limits_exceeded(terminal["peaks"], setup.guidance_vehicle.limits)

@@ -56,12 +56,10 @@ class PreEntryPlan:
         return next(c for c in self.candidates if c.bank_rad == self.bank_rad)
 
 
-def plan_pre_entry_bank(setup: FlightSetup, any_to_spec: bool = False) -> PreEntryPlan:
+def plan_pre_entry_bank(setup: FlightSetup) -> PreEntryPlan:
     """Sweep the pre-entry bank and keep one by the profile's rule (module docstring).
 
-    Flown on the ground's view of the run (:meth:`FlightSetup.on_the_ground`). ``any_to_spec`` (the guidance
-    band's edge flights, which ask only whether a bank is flown to the spec): with the spline profile the first
-    bank flown to the spec is kept, not the middle one; the same answer, without the flights that find it."""
+    Flown on the ground's view of the run (:meth:`FlightSetup.on_the_ground`)."""
     setup = setup.on_the_ground()
     candidates, states = [], {}
     for bank in setup.nodes.guidance.pre_entry_sweep_rad():
@@ -77,7 +75,7 @@ def plan_pre_entry_bank(setup: FlightSetup, any_to_spec: bool = False) -> PreEnt
     if not valid:
         raise RuntimeError("no pre-entry bank of the sweep reaches the end of pre-entry without climbing")
     if states[valid[0].bank_rad].guidance.law.planned_by_closed_loop_flights:
-        return _middle_flown_to_spec(setup, candidates, valid, states, any_to_spec)
+        return _middle_flown_to_spec(setup, candidates, valid, states)
     best = min(valid, key=lambda c: abs(c.range_error_m))
     tie_m = setup.nodes.guidance.pre_entry_sweep_tie_km * 1000.0
     gentlest = min((c for c in valid if abs(c.range_error_m) <= abs(best.range_error_m) + tie_m),
@@ -88,7 +86,7 @@ def plan_pre_entry_bank(setup: FlightSetup, any_to_spec: bool = False) -> PreEnt
 
 
 def _middle_flown_to_spec(setup: FlightSetup, candidates: list[SweepCandidate], valid: list[SweepCandidate],
-                          states: dict[float, LoopState], any_to_spec: bool = False) -> PreEntryPlan:
+                          states: dict[float, LoopState]) -> PreEntryPlan:
     """The middle of the valid banks whose closed-loop ground flights meet the spec (none: the least miss).
 
     From the smallest valid bank up, the first flown to the spec is the run's gentlest end ``lo``. Its steepest
@@ -113,8 +111,6 @@ def _middle_flown_to_spec(setup: FlightSetup, candidates: list[SweepCandidate], 
     lo = next((i for i in range(len(ordered)) if meets(i)), None)
     if lo is None:
         kept = min(flown.values(), key=lambda c: c.flown_miss_m).bank_rad
-    elif any_to_spec:
-        kept = ordered[lo].bank_rad
     else:
         hi, bad = len(ordered) - 1, len(ordered)
         if not meets(hi):

@@ -115,26 +115,22 @@ def test_closed_loop_is_deterministic(repo, vehicle):
     assert a.points[-1] == b.points[-1]
 
 
-def test_spline_pre_entry_sweep_keeps_the_middle_of_the_banks_whose_ground_flights_meet_the_spec(repo):
-    """With the spline profile the sweep flies candidates whole, closed loop, and keeps the middle of the valid
-    banks whose flights meet the spec. Checked on the short-range scenario (a near target: gentle pull-outs end
-    long) by flying every valid bank again from the start, here, with the report's own judgement: the banks
-    meeting the spec are one run, the kept bank is its middle (rounded to the gentler side; with ``any_to_spec``
-    its gentlest end), and every bank the plan flew has the miss it recorded."""
+def test_spline_pre_entry_sweep_keeps_the_smallest_bank_whose_ground_flight_meets_the_spec(repo):
+    """With the spline profile the sweep flies the candidates whole, closed loop, from the smallest bank up and
+    keeps the first that meets the spec. Checked on the short-range scenario (a near target: gentle pull-outs
+    end long) by flying every bank up to the kept one again from the start, here, with the report's own
+    judgement: every smaller valid bank is out of spec, the kept one in spec with the miss the plan recorded."""
     from reentry_sil.reports.report import closed_loop_terminal
 
     setup = FlightSetup.from_files(repo / "scenarios" / "ixv_short_range.yaml",
                                    overrides={"guidance_node": {"profile": "spline"}})
     plan = plan_pre_entry_bank(setup)
     ground = setup.on_the_ground()
-    valid = sorted((c for c in plan.candidates if math.isfinite(c.range_error_m) and not c.climbed),
-                   key=lambda c: c.bank_rad)
-    flights = [closed_loop_terminal(ground, fly_closed_loop(ground, pre_entry_bank_rad=c.bank_rad)) for c in valid]
-    ok = [i for i, t in enumerate(flights) if t["meets_spec"]]
-    assert ok and ok == list(range(ok[0], ok[-1] + 1))  # one run
-    assert 0 < ok[0] and ok[-1] - ok[0] >= 2  # gentle banks end long: the middle is not the gentlest
-    assert plan.bank_rad == valid[(ok[0] + ok[-1]) // 2].bank_rad
-    assert plan_pre_entry_bank(setup, any_to_spec=True).bank_rad == valid[ok[0]].bank_rad  # the band's question
-    for c, t in zip(valid, flights):
-        if math.isfinite(c.flown_miss_m):
-            assert c.flown_miss_m == pytest.approx(1000.0 * t["errors"]["miss_distance_km"], abs=1e-6)
+    valid = [c for c in plan.candidates if math.isfinite(c.range_error_m) and not c.climbed]
+    for c in valid:
+        if c.bank_rad > plan.bank_rad:
+            assert math.isnan(c.flown_miss_m)  # never flown: a smaller bank was kept first
+            continue
+        t = closed_loop_terminal(ground, fly_closed_loop(ground, pre_entry_bank_rad=c.bank_rad))
+        assert t["meets_spec"] == (c.bank_rad == plan.bank_rad), math.degrees(c.bank_rad)
+        assert c.flown_miss_m == pytest.approx(1000.0 * t["errors"]["miss_distance_km"], abs=1e-6)
