@@ -15,11 +15,10 @@ remove. How a bank is then kept depends on the profile (``ProfileLaw.planned_by_
   such entries over the heat-flux limit.
 * **Spline** (thesis 4.5 stage 2 picks the bank by simulation): the handover translation zeroes nearly
   every bank's score, so the score cannot choose. The candidates are flown whole on the ground, closed
-  loop, and the middle of the banks whose flights meet the spec is kept (none: the least miss;
-  :func:`_middle_flown_to_spec`). The gentlest such bank, kept until the eighth session, left the
-  vehicles with more lift than the ground knows lofting after the pull-out, unable to dive onto a steep
-  profile at 90 deg of bank, and long; the steepest one leaves no margin the other way. Each flown
-  candidate costs one flight (~0.3 s) on top of its ~300 steps of pre-entry.
+  loop, from the smallest bank up, and the first whose flight meets the spec is kept (none: the least
+  miss). The smallest bank keeps the most lift for the dispersions a Monte Carlo flies; a larger one is
+  taken only when the gentler pull-outs leave the vehicle too high to dive onto the profile of a near
+  target. Each flown candidate costs one flight (~0.3 s) on top of its ~300 steps of pre-entry.
 
 A bank too small for the entry lets the vehicle climb back in pre-entry (a skip, "returns in
 ceiling", thesis L2288-L2303): such candidates are refused, whatever their range error,
@@ -75,7 +74,7 @@ def plan_pre_entry_bank(setup: FlightSetup) -> PreEntryPlan:
     if not valid:
         raise RuntimeError("no pre-entry bank of the sweep reaches the end of pre-entry without climbing")
     if states[valid[0].bank_rad].guidance.law.planned_by_closed_loop_flights:
-        return _middle_flown_to_spec(setup, candidates, valid, states)
+        return _gentlest_flown_to_spec(setup, candidates, valid, states)
     best = min(valid, key=lambda c: abs(c.range_error_m))
     tie_m = setup.nodes.guidance.pre_entry_sweep_tie_km * 1000.0
     gentlest = min((c for c in valid if abs(c.range_error_m) <= abs(best.range_error_m) + tie_m),
@@ -85,44 +84,19 @@ def plan_pre_entry_bank(setup: FlightSetup) -> PreEntryPlan:
     return PreEntryPlan(best.bank_rad, tuple(candidates))
 
 
-def _middle_flown_to_spec(setup: FlightSetup, candidates: list[SweepCandidate], valid: list[SweepCandidate],
-                          states: dict[float, LoopState]) -> PreEntryPlan:
-    """The middle of the valid banks whose closed-loop ground flights meet the spec (none: the least miss).
-
-    From the smallest valid bank up, the first flown to the spec is the run's gentlest end ``lo``. Its steepest
-    end ``hi`` is the steepest valid bank if that one meets the spec, else found by bisection between them
-    (taking the banks that meet the spec above ``lo`` as one run, the usual case). The bank half-way between
-    them is kept if its flight meets the spec, else ``lo``: so the kept bank is always one flown to the spec.
-    Either end of the run is a bank whose nominal flight only just meets the spec; the middle keeps margin both
-    ways for what the ground does not know (lift, drag, density). Cost: the flights up to ``lo``, then two
-    (``hi`` the steepest bank) to about five."""
-    ordered = sorted(valid, key=lambda c: c.bank_rad)
+def _gentlest_flown_to_spec(setup: FlightSetup, candidates: list[SweepCandidate], valid: list[SweepCandidate],
+                            states: dict[float, LoopState]) -> PreEntryPlan:
+    """The smallest valid bank whose closed-loop ground flight meets the spec (none: the least miss)."""
     flown: dict[float, SweepCandidate] = {}
-    result: dict[int, bool] = {}
-
-    def meets(i: int) -> bool:
-        if i not in result:
-            c = ordered[i]
-            t = _ground_flight(setup, states[c.bank_rad])
-            flown[c.bank_rad] = replace(c, flown_miss_m=1000.0 * t["errors"]["miss_distance_km"])
-            result[i] = bool(t["meets_spec"])
-        return result[i]
-
-    lo = next((i for i in range(len(ordered)) if meets(i)), None)
-    if lo is None:
+    kept = None
+    for c in sorted(valid, key=lambda c: c.bank_rad):
+        t = _ground_flight(setup, states[c.bank_rad])
+        flown[c.bank_rad] = replace(c, flown_miss_m=1000.0 * t["errors"]["miss_distance_km"])
+        if t["meets_spec"]:
+            kept = c.bank_rad
+            break
+    if kept is None:
         kept = min(flown.values(), key=lambda c: c.flown_miss_m).bank_rad
-    else:
-        hi, bad = len(ordered) - 1, len(ordered)
-        if not meets(hi):
-            hi, bad = lo, hi
-            while bad - hi > 1:
-                mid = (hi + bad) // 2
-                if meets(mid):
-                    hi = mid
-                else:
-                    bad = mid
-        mid = (lo + hi) // 2
-        kept = ordered[mid if meets(mid) else lo].bank_rad
     return PreEntryPlan(kept, tuple(flown.get(c.bank_rad, c) for c in candidates))
 
 
