@@ -26,6 +26,7 @@ guidance_node:
     spline_straight_line_step_max_mps2: 0.1                  # straight-line phase: largest change of a known term per step [m/s^2] (> 0)
     spline_heat_load_margin: 0.0                             # heat-load check: the predicted heat load is held this fraction below the vehicle's heat-load limit (limits.heat_load_jpm2; no limit, no check) [-] (in [0, 0.5])
     spline_lateral_crossrange_deadband_high_speed_km: 100.0  # with the spline profile, the cross-range deadband at the high-speed point in place of lateral_crossrange_deadband_high_speed_km [km] (0: heading deadband only) (>= 0)
+    spline_lateral_crossrange_deadband_lift_gain: 5.0        # with the spline profile, lateral_crossrange_deadband_lift_gain (the cross-range deadband narrowed for a vehicle with less L/D than the guidance knows) [-] (>= 0)
     spline_transition_gain: 1.0                              # transition phase: constant gain on the range error [-] (in (0, 1])
     spline_transition_slope_step_max: 2.0e-08                # transition phase: largest change of the slope c per step [1/m] (> 0)
     profile: shuttle                                         # the reference profile: shuttle (thesis ch. 3) or spline (thesis ch. 4) (one of shuttle, spline)
@@ -33,6 +34,7 @@ guidance_node:
     pre_entry_end_dynamic_pressure_pa: 478.8                 # pre-entry ends when the dynamic pressure reaches this [Pa] (478.8 Pa = 10 lb/ft^2) (> 0)
     pre_entry_climb_exit_drag_mps2: 0.5                      # pre-entry also ends when the vehicle climbs with at least this sensed drag [m/s^2], so a pull-out above the pre-entry dynamic pressure (more lift or density than the onboard models) cannot skip (>= 0)
     terminal_drag_adaptation_time_s: 20.0                    # time constant of the sensed-over-modelled drag ratio that scales the terminal drag the profile aims at after pre-entry (0: off, the nominal terminal drag) [s] (>= 0)
+    lift_to_drag_filter_time_s: 20.0                         # time constant of the sensed-over-modelled lift-to-drag ratio after pre-entry (the cross-range deadband narrows with it: lateral_crossrange_deadband_lift_gain) [s] (> 0)
     guidance_band_margin_km: 50.0                            # a target is accepted inside the guidance band (the ranges this guidance flies to from the entry point) less this margin at each end [km] (>= 0)
     pre_entry_bank_deg: 40.0                                 # bank magnitude held in pre-entry when no pre-flight plan gives one [deg] (in (0, 90])
     pre_entry_sweep_min_deg: 10.0                            # smallest bank of the pre-flight pre-entry sweep [deg] (in [0, 90])
@@ -62,6 +64,7 @@ guidance_node:
     lateral_reversals_max: 10                                # at most this many bank reversals per flight; after the last one the bank sign is held [-] (>= 1)
     lateral_crossrange_deadband_high_speed_km: 150.0         # also reverse when the cross-range the heading error would leave at the target exceeds this at the high-speed point [km] (0: heading deadband only) (>= 0)
     lateral_crossrange_deadband_low_speed_km: 20.0           # the cross-range deadband at the low-speed point [km], linear in speed between the two points (>= 0)
+    lateral_crossrange_deadband_lift_gain: 0.0               # the cross-range deadband is scaled by 1 - this * (1 - r), within [0.3, 1], where r < 1 is the sensed over the modelled lift-to-drag ratio: a vehicle with less L/D than the guidance knows reverses earlier (0: off) [-] (>= 0)
     scenario_file: ''                                        # scenario YAML path: entry interface and target (required)
     vehicle_file: ''                                         # vehicle YAML path of the guidance's onboard model; empty: the scenario's, else the shipped IXV-like vehicle
     recorder_node: ''                                        # a recorder node that must subscribe to every contract topic, matched by this node's writers, before the first step (empty: none)

@@ -106,6 +106,8 @@ class EntryGuidance:
         self.drag_ratio = 1.0  # sensed over modelled drag, low-pass filtered after pre-entry
         self._ratio_time_s: float | None = None  # the time of its last update
         self._terminal_drag: float | None = None  # the nominal terminal drag, kept at the first step after pre-entry
+        self.lift_to_drag_ratio = 1.0  # sensed over modelled L/D, low-pass filtered after pre-entry
+        self._lift_ratio_time_s: float | None = None
 
     def _adapt_terminal_drag(self, nav: NavigationState) -> None:
         """The terminal drag scaled by the filtered ratio of the sensed drag to the onboard model's at the
@@ -130,6 +132,23 @@ class EntryGuidance:
         if self._terminal_drag is None:
             self._terminal_drag = self.law.profile.terminal.drag_mps2
         self.law.set_terminal_drag(self.drag_ratio * self._terminal_drag)
+
+    def _estimate_lift_to_drag(self, nav: NavigationState) -> None:
+        """The sensed lift-to-drag ratio (accelerometer) over the onboard aerodynamic model's ``CL/CD`` at the
+        navigated Mach, low-pass filtered with ``lift_to_drag_filter_time_s`` every step after pre-entry where the
+        sensed drag exceeds 0.5 m/s^2, within [1/1.3, 1.3]: the error of the model's L/D, which the plant's
+        lift and drag coefficient errors make and which no drag measurement shows."""
+        if not (nav.drag_mps2 > _RATIO_MIN_DRAG_MPS2 and math.isfinite(nav.lift_mps2)):
+            return
+        _, cl, cd = self.model.drag_model.coefficients(nav.speed_mps, nav.altitude_m)
+        ratio = min(_RATIO_MAX, max(1.0 / _RATIO_MAX, (nav.lift_mps2 / nav.drag_mps2) / (cl / cd)))
+        if self._lift_ratio_time_s is None:
+            self.lift_to_drag_ratio = ratio
+        else:
+            dt = max(0.0, nav.time_s - self._lift_ratio_time_s)
+            self.lift_to_drag_ratio += (ratio - self.lift_to_drag_ratio) * min(
+                1.0, dt / self.params.lift_to_drag_filter_time_s)
+        self._lift_ratio_time_s = nav.time_s
 
     @property
     def profile(self):
@@ -162,6 +181,7 @@ class EntryGuidance:
         law.prepare(previous, phase, nav, energy)
         if phase != Phase.PRE_ENTRY:
             self._adapt_terminal_drag(nav)
+            self._estimate_lift_to_drag(nav)
         predicted = law.predict_range(speed, energy)
         range_error = range_to_go - predicted
         if phase != Phase.PRE_ENTRY:
@@ -171,7 +191,7 @@ class EntryGuidance:
         heading_error = heading_error_rad(
             nav.latitude_rad, nav.longitude_rad, nav.heading_rad, self.target.latitude_rad, self.target.longitude_rad
         )
-        sign, reversed_now = self.lateral.update(speed, heading_error, range_to_go)
+        sign, reversed_now = self.lateral.update(speed, heading_error, range_to_go, self.lift_to_drag_ratio)
         hold = self.pre_entry_bank_rad if phase == Phase.PRE_ENTRY else math.nan
         return GuidanceOutput(
             phase,

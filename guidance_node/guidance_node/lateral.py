@@ -10,7 +10,8 @@ wings level.
 
 The deadband is linear in speed between two points and held outside them, wide at high speed
 where cross-range capability is large and narrow at the end (the Shuttle's 17.5 deg narrowing to
-10 deg, tightened for the IXV's lower L/D). Reversals are inhibited below a minimum speed and after
+10 deg, tightened for the IXV's lower L/D). A cross-range deadband, linear in speed too, can narrow with
+the sensed L/D (:func:`crossrange_deadband_m`). Reversals are inhibited below a minimum speed and after
 ``lateral_reversals_max`` of them.
 """
 from __future__ import annotations
@@ -46,12 +47,21 @@ def crossrange_at_target_m(range_to_go_m: float, heading_error: float, radius_m:
     return radius_m * math.asin(math.sin(range_to_go_m / radius_m) * math.sin(heading_error))
 
 
-def crossrange_deadband_m(speed_mps: float, params: GuidanceParameters) -> float:
-    """Cross-range deadband ``X(V)``: linear between the low- and high-speed points, held outside; 0: off."""
+_LIFT_SCALE_MIN = 0.3  # the cross-range deadband narrows with the sensed L/D to at most this fraction
+
+
+def crossrange_deadband_m(speed_mps: float, params: GuidanceParameters, lift_to_drag_ratio: float = 1.0) -> float:
+    """Cross-range deadband ``X(V)``: linear between the low- and high-speed points, held outside; 0: off.
+
+    With ``lateral_crossrange_deadband_lift_gain`` k > 0 and a sensed-over-modelled lift-to-drag ratio r < 1 it
+    is scaled by ``1 - k (1 - r)``, within [0.3, 1]: a vehicle with less L/D than the guidance knows holds its
+    drag with its lift nearer the vertical, so it can remove less cross-range after its last reversal."""
     v_lo, v_hi = params.lateral_deadband_low_speed_mps, params.lateral_deadband_high_speed_mps
     x_lo, x_hi = params.lateral_crossrange_deadband_low_speed_km, params.lateral_crossrange_deadband_high_speed_km
     f = min(1.0, max(0.0, (speed_mps - v_lo) / (v_hi - v_lo)))
-    return 1000.0 * (x_lo + f * (x_hi - x_lo))
+    scale = min(1.0, max(_LIFT_SCALE_MIN, 1.0 - params.lateral_crossrange_deadband_lift_gain
+                         * (1.0 - lift_to_drag_ratio)))
+    return 1000.0 * (x_lo + f * (x_hi - x_lo)) * scale
 
 
 class LateralGuidance:
@@ -62,22 +72,25 @@ class LateralGuidance:
         self.sign: float | None = None
         self.reversals = 0
 
-    def _outside(self, speed_mps: float, heading_error: float, range_to_go_m: float | None) -> bool:
+    def _outside(self, speed_mps: float, heading_error: float, range_to_go_m: float | None,
+                 lift_to_drag_ratio: float) -> bool:
         if abs(heading_error) > heading_deadband_rad(speed_mps, self.params):
             return True
-        x = crossrange_deadband_m(speed_mps, self.params)
+        x = crossrange_deadband_m(speed_mps, self.params, lift_to_drag_ratio)
         return range_to_go_m is not None and x > 0.0 and abs(crossrange_at_target_m(range_to_go_m, heading_error)) > x
 
-    def update(self, speed_mps: float, heading_error: float, range_to_go_m: float | None = None) -> tuple[float, bool]:
+    def update(self, speed_mps: float, heading_error: float, range_to_go_m: float | None = None,
+               lift_to_drag_ratio: float = 1.0) -> tuple[float, bool]:
         """Return (sign, reversed this step). The first call picks the sign that reduces the error. With a
         cross-range deadband (and ``range_to_go_m``) a reversal is also due when the cross-range the heading
-        error would leave at the target is beyond it."""
+        error would leave at the target is beyond it (the deadband narrowed by the sensed L/D ratio,
+        :func:`crossrange_deadband_m`)."""
         if self.sign is None:
             self.sign = -1.0 if heading_error > 0.0 else 1.0
             return self.sign, False
         if (self.reversals < self.params.lateral_reversals_max
                 and speed_mps >= self.params.lateral_reversal_min_speed_mps and self.sign * heading_error > 0.0
-                and self._outside(speed_mps, heading_error, range_to_go_m)):
+                and self._outside(speed_mps, heading_error, range_to_go_m, lift_to_drag_ratio)):
             self.sign = -self.sign
             self.reversals += 1
             return self.sign, True

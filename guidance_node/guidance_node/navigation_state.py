@@ -1,6 +1,7 @@
 """What the guidance sees of the vehicle each step: navigation data only, never plant internals."""
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 __all__ = ["NavigationState", "navigation_state_from_solution"]
@@ -11,7 +12,8 @@ class NavigationState(NamedTuple):
 
     Position and Earth-relative velocity come from the navigation solution (an ECI position and
     velocity turned into geodetic and Earth-relative terms); ``drag_mps2`` is the sensed drag
-    acceleration (the accelerometer component along the air-relative velocity);
+    acceleration (the accelerometer component along the air-relative velocity), ``lift_mps2`` the sensed
+    lift (the accelerometer component across it; NaN where a caller gives none);
     ``dynamic_pressure_pa`` is ``rho(h) V^2 / 2`` with the navigated altitude in the US76 model
     (or from air data).
     """
@@ -25,6 +27,7 @@ class NavigationState(NamedTuple):
     heading_rad: float  # clockwise from north
     drag_mps2: float
     dynamic_pressure_pa: float
+    lift_mps2: float = math.nan
 
 
 def navigation_state_from_solution(solution, atmosphere) -> NavigationState:
@@ -44,4 +47,5 @@ def navigation_state_from_solution(solution, atmosphere) -> NavigationState:
         heading_rad=solution.heading_rad,
         drag_mps2=solution.drag_mps2,
         dynamic_pressure_pa=0.5 * rho * solution.speed_mps * solution.speed_mps,
+        lift_mps2=solution.lift_mps2,
     )

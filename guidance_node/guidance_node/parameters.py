@@ -91,6 +91,14 @@ class GuidanceParameters(SplineProfileParameters):
         "moves the altitude where the terminal drag is met; 4 of the 9 out-of-spec dispersed IXV cases ended 3-4 % "
         "off in altitude with their drag coefficient 8-10 % off",
     )
+    lift_to_drag_filter_time_s: float = describe(
+        20.0,
+        "time constant of the sensed-over-modelled lift-to-drag ratio after pre-entry (the cross-range deadband "
+        "narrows with it: lateral_crossrange_deadband_lift_gain) [s]",
+        minimum=0.0,
+        exclusive_minimum=True,
+        source="this project (eighth session), as terminal_drag_adaptation_time_s",
+    )
     guidance_band_margin_km: float = describe(
         50.0,
         "a target is accepted inside the guidance band (the ranges this guidance flies to from the entry point) "
@@ -286,6 +294,15 @@ class GuidanceParameters(SplineProfileParameters):
         "the cross-range deadband at the low-speed point [km], linear in speed between the two points",
         minimum=0.0,
         source="this project (issue 13)",
+    )
+    lateral_crossrange_deadband_lift_gain: float = describe(
+        0.0,
+        "the cross-range deadband is scaled by 1 - this * (1 - r), within [0.3, 1], where r < 1 is the sensed "
+        "over the modelled lift-to-drag ratio: a vehicle with less L/D than the guidance knows reverses earlier "
+        "(0: off) [-]",
+        minimum=0.0,
+        source="this project (eighth session); the Shuttle-style profile does not use it (0), the spline profile "
+        "has its own (spline_lateral_crossrange_deadband_lift_gain)",
     )
 
     def check_rules(self):

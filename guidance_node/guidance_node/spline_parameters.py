@@ -119,6 +119,15 @@ class SplineProfileParameters(NodeParameters):
         "1000-run default-dispersion Monte Carlo (seed 2026) ended 10-55 km off sideways after one reversal. "
         "Chosen on a 300-run Monte Carlo of seed 7: 150 km 286 in spec, 100 km 296, 60 km 279 (an early "
         "reversal costs vehicles with more L/D their range: they end long)")
+    spline_lateral_crossrange_deadband_lift_gain: float = describe(
+        5.0, "with the spline profile, lateral_crossrange_deadband_lift_gain (the cross-range deadband narrowed "
+        "for a vehicle with less L/D than the guidance knows) [-]", minimum=0.0,
+        source="this project (eighth session): a vehicle with L/D 10-13 % below the guidance's flies the spline "
+        "profile with its lift nearly vertical and cannot remove the 100 km the deadband lets it drift before its "
+        "one reversal (4 of the 21 out-of-spec far_from_heat_flux Monte Carlo cases ended 15-42 km off sideways); "
+        "a narrower deadband for every vehicle costs those with more L/D their range (60 km: see "
+        "spline_lateral_crossrange_deadband_high_speed_km). Chosen on those cases re-flown with the deadband "
+        "scaled by the truth's L/D ratio: 5 put 3 of the 4 in spec and kept 60 of 60 low-L/D cases in spec")
     spline_transition_gain: float = _gain(
         1.0, "transition phase: constant gain on the range error [-]", 'thesis Fig. 97 (values lost), tuned')
     spline_transition_slope_step_max: float = _positive(

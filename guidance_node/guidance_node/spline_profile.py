@@ -339,9 +339,11 @@ class SplineProfileLaw(ProfileLaw):
         self.terminal = replace(self.terminal, drag_mps2=drag_mps2)
 
     def lateral_parameters(self, params: GuidanceParameters) -> GuidanceParameters:
-        """The lateral logic with the spline's own cross-range deadband at high speed (its parameter's source)."""
+        """The lateral logic with the spline's own cross-range deadband at high speed and its narrowing with the
+        sensed L/D (their parameters' sources)."""
         return replace(params, lateral_crossrange_deadband_high_speed_km=
-                       params.spline_lateral_crossrange_deadband_high_speed_km)
+                       params.spline_lateral_crossrange_deadband_high_speed_km,
+                       lateral_crossrange_deadband_lift_gain=params.spline_lateral_crossrange_deadband_lift_gain)
 
     def status_values(self) -> tuple[tuple[str, float], ...]:
         pr = self.profile

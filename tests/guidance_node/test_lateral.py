@@ -1,10 +1,17 @@
 """Lateral guidance: heading error, velocity-dependent deadband and the reversal logic."""
 
 import math
+from dataclasses import replace
 
 import pytest
 
-from guidance_node.lateral import LateralGuidance, heading_deadband_rad, heading_error_rad
+from guidance_node.lateral import (
+    LateralGuidance,
+    crossrange_at_target_m,
+    crossrange_deadband_m,
+    heading_deadband_rad,
+    heading_error_rad,
+)
 from guidance_node.parameters import GuidanceParameters
 
 P = GuidanceParameters(
@@ -89,3 +96,28 @@ def test_reversals_stop_at_their_bound_and_the_sign_is_held():
     assert lat.update(7000.0, d(11.0)) == (-1.0, True)
     assert lat.update(7000.0, d(-11.0)) == (-1.0, False)  # bound reached: held, though outside and turning away
     assert lat.reversals == 2
+
+
+@pytest.mark.parametrize("ratio,expected_scale", [(1.2, 1.0), (1.0, 1.0), (0.9, 0.5), (0.8, 0.3), (0.7, 0.3)])
+def test_crossrange_deadband_narrows_with_the_sensed_lift_to_drag_ratio(ratio, expected_scale):
+    """X(V) at 2500 m/s, half-way between 20 km (1000 m/s) and 100 km (4000 m/s): 60 km, scaled by
+    1 - k (1 - r) for k = 5 within [0.3, 1] (0.9 -> 0.5, 0.8 -> 0 floored at 0.3); more L/D than the model's
+    leaves it as it is, and k = 0 turns the scaling off."""
+    p = replace(P, lateral_crossrange_deadband_high_speed_km=100.0, lateral_crossrange_deadband_low_speed_km=20.0,
+                lateral_crossrange_deadband_lift_gain=5.0)
+    assert crossrange_deadband_m(2500.0, p, ratio) == pytest.approx(60_000.0 * expected_scale)
+    assert crossrange_deadband_m(2500.0, replace(p, lateral_crossrange_deadband_lift_gain=0.0), ratio) == \
+        pytest.approx(60_000.0)
+
+
+def test_a_vehicle_with_less_lift_reverses_at_a_smaller_crossrange():
+    """A heading error whose cross-range at the target (R asin(sin(d/R) sin dpsi), 1000 km to go, 4 deg: 69.5 km)
+    lies inside the 100 km deadband but outside half of it reverses only with the sensed L/D ratio 0.9."""
+    p = replace(P, lateral_deadband_high_speed_deg=10.0, lateral_crossrange_deadband_high_speed_km=100.0,
+                lateral_crossrange_deadband_lift_gain=5.0)
+    err = math.radians(4.0)
+    assert crossrange_at_target_m(1_000_000.0, err) == pytest.approx(69_470.0, rel=1e-3)
+    for ratio, reverses in ((1.0, False), (0.9, True)):
+        lat = LateralGuidance(p)
+        lat.update(5000.0, -err)  # first call: sign +1 (turning right); the error then goes positive
+        assert lat.update(5000.0, err, 1_000_000.0, ratio)[1] is reverses
