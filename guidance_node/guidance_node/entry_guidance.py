@@ -56,14 +56,16 @@ class GuidanceOutput(NamedTuple):
 
 def pre_entry_over(nav: NavigationState, params: GuidanceParameters) -> bool:
     """Whether pre-entry ends at this step: at the pre-entry dynamic pressure (thesis 3.1, L1483), or as soon
-    as the vehicle climbs (flight-path angle >= 0) with a sensed drag of at least
+    as the vehicle climbs (flight-path angle >= ``pre_entry_climb_exit_flight_path_angle_deg``, 0 deg with the
+    Shuttle-style profile, -0.3 deg with the spline one: about to pull out) with a sensed drag of at least
     ``pre_entry_climb_exit_drag_mps2``. Without the second rule a vehicle with more lift, or flying a denser
     atmosphere, than the onboard models pulls out above the altitude where the onboard q reaches its threshold,
     holds the constant bank through the climb and skips (landing hundreds of km long); handing over at the
     pull-out lets the drag loop bank it down onto the profile."""
     if nav.dynamic_pressure_pa >= params.pre_entry_end_dynamic_pressure_pa:
         return True
-    return nav.flight_path_angle_rad >= 0.0 and nav.drag_mps2 >= params.pre_entry_climb_exit_drag_mps2
+    return (nav.flight_path_angle_rad >= math.radians(params.pre_entry_climb_exit_flight_path_angle_deg)
+            and nav.drag_mps2 >= params.pre_entry_climb_exit_drag_mps2)
 
 
 def make_profile_law(params: GuidanceParameters, model: GuidanceModel, target: GuidanceTarget) -> ProfileLaw:
@@ -102,7 +104,8 @@ class EntryGuidance:
         self.pre_entry_bank_rad = params.pre_entry_bank_rad if pre_entry_bank_rad is None else pre_entry_bank_rad
         self.phase = Phase.PRE_ENTRY
         self.law = make_profile_law(params, model, target)
-        self.lateral = LateralGuidance(self.law.lateral_parameters(params))
+        self.shared_params = self.law.shared_parameters(params)  # pre-entry's end, lateral logic
+        self.lateral = LateralGuidance(self.shared_params)
         self.drag_ratio = 1.0  # sensed over modelled drag, low-pass filtered after pre-entry
         self._ratio_time_s: float | None = None  # the time of its last update
         self._terminal_drag: float | None = None  # the nominal terminal drag, kept at the first step after pre-entry
@@ -173,7 +176,7 @@ class EntryGuidance:
         )
         previous = self.phase
         phase = previous
-        if phase == Phase.PRE_ENTRY and pre_entry_over(nav, p):
+        if phase == Phase.PRE_ENTRY and pre_entry_over(nav, self.shared_params):
             phase = law.first_phase
         if phase != Phase.PRE_ENTRY:
             phase = law.next_phase(phase, nav)

@@ -82,6 +82,14 @@ class GuidanceParameters(SplineProfileParameters):
         source="this project (issue 13): the IXV pulls out at about 1.3 m/s^2 of drag; 0.5 m/s^2 is well above the "
         "drag at the entry interface (0.01 m/s^2); dispersed campaigns: docs/campaigns.md",
     )
+    pre_entry_climb_exit_flight_path_angle_deg: float = describe(
+        0.0,
+        "pre-entry ends on a climb (pre_entry_climb_exit_drag_mps2) from this flight-path angle on [deg]",
+        minimum=-5.0,
+        maximum=5.0,
+        source="this project (issue 13): the pull-out; the spline profile has its own "
+        "(spline_pre_entry_climb_exit_flight_path_angle_deg)",
+    )
     terminal_drag_adaptation_time_s: float = describe(
         20.0,
         "time constant of the sensed-over-modelled drag ratio that scales the terminal drag the profile aims at "

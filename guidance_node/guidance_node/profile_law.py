@@ -72,8 +72,9 @@ class ProfileLaw(ABC):
     #: ground flight meets the spec (thesis 4.5 stage 2 chooses by simulation)
     planned_by_closed_loop_flights: bool = False
 
-    def lateral_parameters(self, params: Any) -> Any:
-        """The guidance parameters the shared lateral logic flies with this profile (by default ``params``)."""
+    def shared_parameters(self, params: Any) -> Any:
+        """The guidance parameters the shared logic (the end of pre-entry, the lateral logic) flies with this
+        profile (by default ``params``)."""
         return params
 
     @abstractmethod

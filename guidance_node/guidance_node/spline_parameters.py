@@ -128,6 +128,15 @@ class SplineProfileParameters(NodeParameters):
         "a narrower deadband for every vehicle costs those with more L/D their range (60 km: see "
         "spline_lateral_crossrange_deadband_high_speed_km). Chosen on those cases re-flown with the deadband "
         "scaled by the truth's L/D ratio: 5 put 3 of the 4 in spec and kept 60 of 60 low-L/D cases in spec")
+    spline_pre_entry_climb_exit_flight_path_angle_deg: float = describe(
+        -0.3, "with the spline profile, pre_entry_climb_exit_flight_path_angle_deg (pre-entry ends on a climb "
+        "from this flight-path angle on) [deg]", minimum=-5.0, maximum=5.0,
+        source="this project (eighth session): handing over at the pull-out (0 deg), a vehicle with more lift "
+        "than the guidance knows lofts while the drag loop banks up from the gentle pre-entry bank (0.6 deg/s "
+        "at that drag), then dives at 90 deg of bank with almost no net vertical force near orbital speed, "
+        "150-200 s behind a steep profile, and ends long: 14 of the 21 out-of-spec far_from_heat_flux Monte "
+        "Carlo cases (seed 2026), 10-56 km long with L/D 2-13 % above the guidance's. At -0.3 deg, 7 of 10 "
+        "of them re-flown are in spec, and 100 of 100 in-spec cases stay so")
     spline_transition_gain: float = _gain(
         1.0, "transition phase: constant gain on the range error [-]", 'thesis Fig. 97 (values lost), tuned')
     spline_transition_slope_step_max: float = _positive(

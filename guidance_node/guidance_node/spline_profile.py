@@ -338,12 +338,14 @@ class SplineProfileLaw(ProfileLaw):
     def set_terminal_drag(self, drag_mps2: float) -> None:
         self.terminal = replace(self.terminal, drag_mps2=drag_mps2)
 
-    def lateral_parameters(self, params: GuidanceParameters) -> GuidanceParameters:
-        """The lateral logic with the spline's own cross-range deadband at high speed and its narrowing with the
-        sensed L/D (their parameters' sources)."""
+    def shared_parameters(self, params: GuidanceParameters) -> GuidanceParameters:
+        """The shared logic with the spline's own end of pre-entry on a climb, cross-range deadband at high speed
+        and narrowing of it with the sensed L/D (their parameters' sources)."""
         return replace(params, lateral_crossrange_deadband_high_speed_km=
                        params.spline_lateral_crossrange_deadband_high_speed_km,
-                       lateral_crossrange_deadband_lift_gain=params.spline_lateral_crossrange_deadband_lift_gain)
+                       lateral_crossrange_deadband_lift_gain=params.spline_lateral_crossrange_deadband_lift_gain,
+                       pre_entry_climb_exit_flight_path_angle_deg=
+                       params.spline_pre_entry_climb_exit_flight_path_angle_deg)
 
     def status_values(self) -> tuple[tuple[str, float], ...]:
         pr = self.profile
