@@ -60,9 +60,10 @@ def encode(table: dict[str, np.ndarray]) -> bytes:
 
 
 def same_table(path: Path, table: dict[str, np.ndarray]) -> bool:
-    """True when the file holds exactly these arrays."""
+    """True when the file holds these arrays: exactly, or within 1e-12 relative (ussa1976 evaluates with numpy,
+    whose SIMD paths differ in the last bits between CPUs; tests/reentry_common/test_atmosphere.py)."""
     with np.load(path) as data:
-        return all(np.array_equal(data[k], table[k]) for k in TABLE_FIELDS)
+        return all(np.allclose(data[k], table[k], rtol=1e-12, atol=0.0) for k in TABLE_FIELDS)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -85,8 +85,11 @@ def test_density_inverse_lookup():
     assert float(us76().altitude_of_density(0.0342566)) == pytest.approx(26_000.0, abs=2.0)
 
 
-def test_shipped_table_is_the_ussa1976_evaluation_bit_for_bit():
-    """data/us76_dz100m.npz is exactly what compute_us76_table() gives (scripts/gen_us76_table.py --check)."""
+def test_shipped_table_is_the_ussa1976_evaluation():
+    """data/us76_dz100m.npz is what compute_us76_table() gives (scripts/gen_us76_table.py --check): bit for bit on
+    the machine that made it, within 1e-12 relative on another (ussa1976 evaluates with numpy, whose SIMD paths
+    differ in the last bits between CPUs: 2e-14 measured). The flight code reads the shipped table, the same
+    numbers on every machine."""
     from pathlib import Path
 
     from reentry_common import atmosphere
@@ -94,7 +97,7 @@ def test_shipped_table_is_the_ussa1976_evaluation_bit_for_bit():
     fresh = compute_us76_table()
     with np.load(Path(atmosphere.__file__).with_name("data") / atmosphere.TABLE_FILE) as data:
         for name in atmosphere.TABLE_FIELDS:
-            assert np.array_equal(data[name], fresh[name]), name
+            assert np.allclose(data[name], fresh[name], rtol=1e-12, atol=0.0), name
     assert atmosphere.TABLE_FIELDS == tuple(fresh)
 
 

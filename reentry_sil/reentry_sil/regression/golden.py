@@ -24,7 +24,7 @@ from reentry_sil.bag.reader import find_mcap, scan_mcap
 from reentry_sil.bag.schema import DEFAULT_QOS, qos_from_yaml
 from reentry_sil.regression.regress import REGRESSED_NODES, node_inputs, node_outputs
 
-__all__ = ["GOLDEN_SCENARIO", "GOLDEN_DIR", "GOLDEN_SPLINE_DIR", "GOLDEN_SPLINE_OVERRIDES",
+__all__ = ["GOLDEN_SCENARIO", "GOLDEN_DIR", "GOLDEN_SPLINE_DIR", "GOLDEN_SPLINE_OVERRIDES", "GOLDEN_TOLERANCE",
            "golden_topics", "filter_bag", "record_golden_bag"]
 
 GOLDEN_SCENARIO = "scenarios/ixv_nominal.yaml"  # relative to the repository
@@ -32,6 +32,12 @@ GOLDEN_DIR = "tests/data/golden_ixv_nominal"
 # The same case flown with the spline profile (thesis ch. 4, equidistant mode): its own golden bag.
 GOLDEN_SPLINE_DIR = "tests/data/golden_ixv_spline"
 GOLDEN_SPLINE_OVERRIDES = {"guidance_node": {"profile": "spline", "spline_mode": "equidistant"}}
+# The relative tolerance of the regression gate against a committed golden bag. On the machine that recorded it the
+# code reproduces it bit for bit; on a CPU with other SIMD extensions (AVX-512 against AVX2: numpy dispatches its
+# dot products and transcendental functions by them) the last bit of a value differs now and then (measured
+# between two machines of this project: 1 of 9696 values, 1e-16 relative). Regress re-runs each step on the
+# recorded inputs, so such a difference cannot grow; a real change of behaviour is many orders above it.
+GOLDEN_TOLERANCE = 1e-12
 
 
 def golden_topics() -> list[str]:

@@ -15,7 +15,7 @@ import pytest
 from reentry_sil.bag import BagWriter, bag_info, read_messages, scan_mcap
 from reentry_sil.bag.reader import find_mcap
 from reentry_sil.bag.schema import qos_from_yaml, typestore
-from reentry_sil.regression.golden import GOLDEN_DIR, GOLDEN_SCENARIO, golden_topics
+from reentry_sil.regression.golden import GOLDEN_DIR, GOLDEN_SCENARIO, GOLDEN_TOLERANCE, golden_topics
 from reentry_sil.regression.regress import REGRESSED_NODES, node_outputs, regress_bag
 
 OUTPUTS = [t for n in REGRESSED_NODES for t in node_outputs(n)]
@@ -32,13 +32,14 @@ def steps(golden) -> int:
     return sum(1 for _ in read_messages(golden, ["/clock"], raw=True))
 
 
-def test_golden_bag_regresses_exactly_against_the_current_code(golden, steps):
+def test_golden_bag_regresses_against_the_current_code(golden, steps):
     """THE regression gate of the flight software: navigation, guidance and control, re-run on the
-    golden bag's recorded inputs with its recorded parameters, publish exactly (bit for bit) the
-    recorded outputs: 8 topics x every step. Any change of their behaviour fails here; if the change
+    golden bag's recorded inputs with its recorded parameters, publish the recorded outputs: 8 topics x
+    every step, bit for bit on the machine that recorded the bag, within ``GOLDEN_TOLERANCE`` (1e-12
+    relative: the last bit of numpy's SIMD paths) on another. Any change of their behaviour fails here; if the change
     is meant, refresh the bag with ``scripts/refresh_golden_bag.py`` in the same commit and say why
     (docs/logging.md, "The golden bag")."""
-    result = regress_bag(golden)
+    result = regress_bag(golden, tolerance=GOLDEN_TOLERANCE)
     assert result.first is None, result.first.describe()
     assert result.ok and result.differing == 0
     assert result.steps == steps
@@ -71,14 +72,14 @@ def test_regress_fails_naming_the_first_divergence_when_the_bank_rate_limit_chan
     guidance are fed the recording, so they still match). Checked against the bag: the recorded
     value is the bag's; it is the first step where the recorded command moved by more than 10 deg
     in one step, and the new command moved by exactly the new limit from the same previous one."""
-    res = subprocess.run([reentry_sil_exe, "regress", str(golden), "--set", "control_node.bank_rate_limit_deg_s=10.0"],
-                         capture_output=True, text=True, timeout=120)
+    res = subprocess.run([reentry_sil_exe, "regress", str(golden), "--set", "control_node.bank_rate_limit_deg_s=10.0",
+                          "--tolerance", repr(GOLDEN_TOLERANCE)], capture_output=True, text=True, timeout=120)
     assert res.returncode == 1, res.stdout + res.stderr
     lines = res.stdout.strip().splitlines()
     assert len(lines) == 1 and "Traceback" not in res.stderr
     m = re.fullmatch(r"regress: FAIL: first divergence: /control/bank_command at t = ([0-9.]+) s, field vector\.x: "
                      rf"recorded (\S+), new (\S+); (\d+) of {8 * steps} output messages differ "
-                     rf"\(/control/bank_command (\d+)/{steps}; compared exactly\)", lines[0])
+                     rf"\(/control/bank_command (\d+)/{steps}; compared within relative tolerance 1e-12\)", lines[0])
     assert m, lines[0]
     t_s, recorded, new, count, control_count = float(m[1]), float(m[2]), float(m[3]), int(m[4]), int(m[5])
     assert count == control_count > 0
@@ -118,47 +119,48 @@ def _tampered_copy(src: Path, dst: Path, changes: dict[tuple[str, int], object])
 
 def test_tolerance_accepts_tiny_float_changes_but_never_a_missing_message(golden, tmp_path):
     """A copy of the golden bag with three recorded outputs altered: /guidance/range at t = 300 s
-    (vector.y scaled by 1 + 1e-12), /guidance/status at t = 200 s (a profile coefficient, float
-    text, scaled likewise) and /guidance/lateral at t = 500 s removed. Exact regress reports 3
-    differing messages, the first being the status text at 200 s (recorded = the altered text,
-    new = the original); with ``tolerance=1e-9`` the two float changes pass (text read as floats
-    too) and only the missing recorded message remains (recorded <none>, new <published>)."""
+    (vector.y scaled by 1 + 1e-10), /guidance/status at t = 200 s (a profile coefficient, float
+    text, scaled likewise) and /guidance/lateral at t = 500 s removed. Regress at the golden gate's
+    tolerance (1e-12) reports 3 differing messages, the first being the status text at 200 s
+    (recorded = the altered text, new = the original); with ``tolerance=1e-9`` the two float changes
+    pass (text read as floats too) and only the missing recorded message remains (recorded <none>,
+    new <published>)."""
     s = 1_000_000_000
 
     def scale_y(msg):
-        msg.vector.y *= 1.0 + 1e-12
+        msg.vector.y *= 1.0 + 1e-10
 
     def scale_text(msg):
         kv = msg.status[0].values[0]
-        kv.value = repr(float(kv.value) * (1.0 + 1e-12))
+        kv.value = repr(float(kv.value) * (1.0 + 1e-10))
 
     original = next(m.msg.status[0].values[0].value for m in read_messages(golden, ["/guidance/status"])
                     if m.log_time_ns == 200 * s)
     bag = tmp_path / "bag"
     _tampered_copy(golden, bag, {("/guidance/range", 300 * s): scale_y, ("/guidance/status", 200 * s): scale_text,
                                  ("/guidance/lateral", 500 * s): None})
-    exact = regress_bag(bag)
+    exact = regress_bag(bag, tolerance=GOLDEN_TOLERANCE)
     assert exact.differing == 3 and not exact.ok
     f = exact.first
     assert (f.topic, f.stamp_ns, f.field) == ("/guidance/status", 200 * s, "status[0].values[0].value")
     assert f.new == original and f.recorded != original
-    assert float(f.recorded) == pytest.approx(float(original), rel=1e-11)
+    assert float(f.recorded) == pytest.approx(float(original), rel=1e-9)
     loose = regress_bag(bag, tolerance=1e-9)
     assert loose.differing == 1
     assert (loose.first.topic, loose.first.stamp_ns, loose.first.field) == ("/guidance/lateral", 500 * s, "<message>")
     assert (loose.first.recorded, loose.first.new) == ("<none>", "<published>")
 
 
-def test_spline_golden_bag_regresses_exactly_and_records_its_profile(repo):
+def test_spline_golden_bag_regresses_and_records_its_profile(repo):
     """The spline profile's golden bag (thesis ch. 4, equidistant mode, ``refresh_golden_bag.py --spline``)
-    regresses bit for bit, and the bag records the profile: its parameters name ``profile: spline``, and its
+    regresses (as the Shuttle-style one, within ``GOLDEN_TOLERANCE``), and the bag records the profile: its parameters name ``profile: spline``, and its
     guidance status carries the spline's phases and node values (the same topics, in the same shape)."""
     from reentry_sil.bag.run_inputs import read_run_inputs
     from reentry_sil.regression.golden import GOLDEN_SPLINE_DIR
     from reentry_sil.reports.trajectory import load_trajectory
 
     bag = repo / GOLDEN_SPLINE_DIR
-    result = regress_bag(bag)
+    result = regress_bag(bag, tolerance=GOLDEN_TOLERANCE)
     assert result.first is None, result.first.describe()
     assert result.ok and result.differing == 0
     params = read_run_inputs(bag).parameters["guidance_node"]

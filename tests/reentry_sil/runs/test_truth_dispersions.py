@@ -8,7 +8,7 @@ import pytest
 
 from reentry_sil.bag import read_messages
 from reentry_sil.bag.run_inputs import read_run_inputs
-from reentry_sil.regression.golden import GOLDEN_DIR
+from reentry_sil.regression.golden import GOLDEN_DIR, GOLDEN_TOLERANCE
 from reentry_sil.runs import direct_loop
 from reentry_sil.runs.direct_loop import FlightSetup, fly_closed_loop
 from reentry_sil.runs.mission import fly_mission, prepare_mission
@@ -31,10 +31,11 @@ def _stamp(msg) -> int:
     return msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
 
 
-def test_default_truth_flies_the_golden_bags_recorded_truth_bit_for_bit(repo, monkeypatch):
+def test_default_truth_flies_the_golden_bags_recorded_truth(repo, monkeypatch):
     """All defaults: a direct-loop flight with the golden bag's parameters (recorded before the dispersions
-    existed, so they take their defaults) produces the bag's /sim/odometry and /sim/imu exactly, every field
-    of every step: the plant's numbers are those of the code that made the bag."""
+    existed, so they take their defaults) produces the bag's /sim/odometry and /sim/imu, every field of every
+    step (bit for bit on the machine that made the bag, within GOLDEN_TOLERANCE of each vector's norm on
+    another): the plant's numbers are those of the code that made the bag."""
     monkeypatch.chdir(repo)  # the bag's parameter file names the scenario relative to the repository
     inputs = read_run_inputs(repo / GOLDEN_DIR)
     params = {n: {k: v for k, v in p.items() if k != "use_sim_time"} for n, p in inputs.parameters.items()}
@@ -61,10 +62,16 @@ def test_default_truth_flies_the_golden_bags_recorded_truth_bit_for_bit(repo, mo
     for stamp, position, orientation, velocity, force in flown:
         o, i = odom[stamp], imu[stamp]
         p, q, v, f = o.pose.pose.position, o.pose.pose.orientation, o.twist.twist.linear, i.linear_acceleration
-        assert (p.x, p.y, p.z) == position, stamp
-        assert (q.x, q.y, q.z, q.w) == orientation, stamp
-        assert (v.x, v.y, v.z) == velocity, stamp
-        assert (f.x, f.y, f.z) == force, stamp
+        for recorded, new in (((p.x, p.y, p.z), position), ((q.x, q.y, q.z, q.w), orientation),
+                              ((v.x, v.y, v.z), velocity), ((f.x, f.y, f.z), force)):
+            assert _same_vector(recorded, new), (stamp, recorded, new)
+
+
+def _same_vector(a, b) -> bool:
+    """Equal, or within GOLDEN_TOLERANCE of the vector's norm: bit for bit on the machine that recorded the bag,
+    the last bits of numpy's SIMD paths on another CPU (measured between two machines: 5e-15 of the norm)."""
+    norm = max(abs(x) for x in a)
+    return a == b or max(abs(x - y) for x, y in zip(a, b)) <= GOLDEN_TOLERANCE * norm
 
 
 def test_the_ground_plans_on_the_nominal_truth(repo):
