@@ -115,8 +115,12 @@ def test_a_plain_zenoh_subscriber_receives_rmw_zenoh_samples(make_context, monke
             pub.publish(String(data='hello world'))
             pub.publish(String(data='again'))
             assert event.wait(10), got
-            tokens = [str(r.ok.key_expr) for r in spy.liveliness().get(
-                f'@ros2_lv/{domain}/**', timeout=2.0) if r.ok]
+            tokens: list[str] = []
+            for _ in range(10):  # a loaded machine (tests in parallel) may answer a query late: ask again
+                tokens = [str(r.ok.key_expr) for r in spy.liveliness().get(
+                    f'@ros2_lv/{domain}/**', timeout=2.0) if r.ok]
+                if any('/NN/%/%robot1/talker' in t for t in tokens):
+                    break
             from rclpy_compat.executors import SingleThreadedExecutor
             executor = SingleThreadedExecutor(context=context)
             executor.add_node(node)
