@@ -25,7 +25,8 @@ def test_one_scalar_per_parameter_and_degrees_only_in_deg_names():
     assert all(not isinstance(v, (list, dict)) for v in data.values())
     angle_words = ("bank", "deadband")
     assert all(k.endswith("_deg") for k in data
-               if any(w in k for w in angle_words) and not k.endswith(("_mps", "_km", "_gain")))  # speeds, distances, gains
+               if any(w in k for w in angle_words)
+               and not k.endswith(("_mps", "_km", "_gain")))  # speeds, distances, gains
 
 
 def test_sweep_grid_is_the_thesis_one():

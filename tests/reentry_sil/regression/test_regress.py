@@ -153,8 +153,9 @@ def test_tolerance_accepts_tiny_float_changes_but_never_a_missing_message(golden
 
 def test_spline_golden_bag_regresses_and_records_its_profile(repo):
     """The spline profile's golden bag (thesis ch. 4, equidistant mode, ``refresh_golden_bag.py --spline``)
-    regresses (as the Shuttle-style one, within ``GOLDEN_TOLERANCE``), and the bag records the profile: its parameters name ``profile: spline``, and its
-    guidance status carries the spline's phases and node values (the same topics, in the same shape)."""
+    regresses (as the Shuttle-style one, within ``GOLDEN_TOLERANCE``), and the bag records the profile: its
+    parameters name ``profile: spline``, and its guidance status carries the spline's phases and node values (the
+    same topics, in the same shape)."""
     from reentry_sil.bag.run_inputs import read_run_inputs
     from reentry_sil.regression.golden import GOLDEN_SPLINE_DIR
     from reentry_sil.reports.trajectory import load_trajectory
