@@ -34,7 +34,8 @@ def test_pre_entry_ends_at_the_dynamic_pressure_or_on_a_climb_with_drag(gamma_de
 def test_the_spline_profile_hands_over_before_the_pull_out(repo):
     """A plant with 6 % more lift and 4 % less drag than the guidance knows pulls out above the altitude where the
     onboard q reaches 478.8 Pa: the Shuttle-style guidance hands over at the pull-out (gamma within a step's
-    change of 0), the spline guidance at -0.3 deg, 40-50 s earlier."""
+    change of 0), the spline guidance at -0.3 deg, 40-50 s earlier; both through the parameters the profile gives
+    the shared logic (``shared_parameters``), which also carry the spline's L/D gain of the cross-range deadband."""
     from reentry_sil.runs.direct_loop import FlightSetup, fly_closed_loop
 
     out = {}
@@ -45,6 +46,8 @@ def test_the_spline_profile_hands_over_before_the_pull_out(repo):
         r = fly_closed_loop(setup, pre_entry_bank_rad=math.radians(16.0),
                             stop_when=lambda point, g: g.hold_bank_rad != g.hold_bank_rad)
         out[profile] = (r.points[-2].time_s, math.degrees(r.points[-2].flight_path_angle_rad))
+        shared = r.guidance_object.shared_params  # the lateral logic's too: the spline's L/D-narrowed deadband
+        assert shared.lateral_crossrange_deadband_lift_gain == (5.0 if profile == "spline" else 0.0)
     assert out["shuttle"][1] == pytest.approx(0.0, abs=0.02)
     assert out["spline"][1] == pytest.approx(-0.3, abs=0.02)
     assert 30.0 < out["shuttle"][0] - out["spline"][0] < 60.0
