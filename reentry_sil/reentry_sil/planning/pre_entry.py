@@ -22,7 +22,8 @@ remove. How a bank is then kept depends on the profile (``ProfileLaw.planned_by_
 
 A bank too small for the entry lets the vehicle climb back in pre-entry (a skip, "returns in
 ceiling", thesis L2288-L2303): such candidates are refused, whatever their range error,
-because guidance takes over from an uncontrollable, lofting state.
+because guidance takes over from an uncontrollable, lofting state; so is a bank whose pre-entry ends
+on the climb rule before the pre-entry dynamic pressure (:func:`_pulled_out`).
 """
 from __future__ import annotations
 
@@ -63,7 +64,7 @@ def plan_pre_entry_bank(setup: FlightSetup) -> PreEntryPlan:
     candidates, states = [], {}
     for bank in setup.nodes.guidance.pre_entry_sweep_rad():
         state = fly_pre_entry(setup, bank)
-        climbed = any(p.flight_path_angle_rad > 0.0 for p in state.points)
+        climbed = any(p.flight_path_angle_rad > 0.0 for p in state.points) or _pulled_out(setup, state, bank)
         if state.handover is None:
             candidates.append(SweepCandidate(bank, math.nan, math.nan, math.nan, climbed))
             continue
@@ -98,6 +99,22 @@ def _gentlest_flown_to_spec(setup: FlightSetup, candidates: list[SweepCandidate]
     if kept is None:
         kept = min(flown.values(), key=lambda c: c.flown_miss_m).bank_rad
     return PreEntryPlan(kept, tuple(flown.get(c.bank_rad, c) for c in candidates))
+
+
+def _pulled_out(setup: FlightSetup, state: LoopState, bank_rad: float) -> bool:
+    """Whether the vehicle climbs before the pre-entry dynamic pressure where pre-entry ended on the climb rule
+    before that pressure. The spline profile hands over at -0.3 deg of flight-path angle, before the climb, so its
+    gentlest banks no longer climb in pre-entry, though they pull out as high: such a bank's pre-entry is flown
+    again with the climb rule at the pull-out (0 deg) to see whether it climbs. Without this the IXV's 10 deg was
+    kept (it climbs, and was refused, with the rule at 0 deg) and the far_from_heat_flux Monte Carlo gave 989 of
+    1000."""
+    if state.pending is None or state.pending[0].dynamic_pressure_pa >= \
+            setup.nodes.guidance.pre_entry_end_dynamic_pressure_pa:
+        return False
+    at_pull_out = replace(setup.nodes.guidance, pre_entry_climb_exit_flight_path_angle_deg=0.0,
+                          spline_pre_entry_climb_exit_flight_path_angle_deg=0.0)
+    again = fly_pre_entry(setup.with_parameters(guidance=at_pull_out), bank_rad)
+    return any(p.flight_path_angle_rad > 0.0 for p in again.points)
 
 
 def _ground_flight(setup: FlightSetup, pre_entry: LoopState) -> dict:
