@@ -21,9 +21,9 @@ SCENARIOS = ["ixv_nominal", "ixv_short_range", "ixv_medium_range", "ixv_long_ran
              "tasman_heading_omitted"]
 
 
-def _setup(repo, name) -> FlightSetup:
+def _setup(repo, name, overrides=None) -> FlightSetup:
     """The shipped parameter set (the nodes' config files are generated from the same dataclasses)."""
-    return FlightSetup.from_files(repo / "scenarios" / f"{name}.yaml")
+    return FlightSetup.from_files(repo / "scenarios" / f"{name}.yaml", overrides=overrides)
 
 
 @pytest.fixture(scope="module")
@@ -134,3 +134,15 @@ def test_spline_pre_entry_sweep_keeps_the_smallest_bank_whose_ground_flight_meet
         t = closed_loop_terminal(ground, fly_closed_loop(ground, pre_entry_bank_rad=c.bank_rad))
         assert t["meets_spec"] == (c.bank_rad == plan.bank_rad), math.degrees(c.bank_rad)
         assert c.flown_miss_m == pytest.approx(1000.0 * t["errors"]["miss_distance_km"], abs=1e-6)
+
+
+def test_the_spline_and_shuttle_sweeps_refuse_the_same_climbing_banks(repo):
+    """Whether a constant pre-entry bank lets the vehicle climb before the pre-entry dynamic pressure is the
+    entry's, not the profile's: the Shuttle-style guidance holds such a bank until the pull-out (0 deg) and sees
+    the climb; the spline guidance hands over at -0.3 deg, before it, and flies the pre-entry again to see it. Both
+    sweeps refuse the same banks of the IXV entry (10 deg), and the spline sweep keeps a bank that does not climb."""
+    plans = {p: plan_pre_entry_bank(_setup(repo, "ixv_nominal", {"guidance_node": {"profile": p}}))
+             for p in ("shuttle", "spline")}
+    climbed = {p: [round(math.degrees(c.bank_rad)) for c in plan.candidates if c.climbed] for p, plan in plans.items()}
+    assert climbed["spline"] == climbed["shuttle"] and 10 in climbed["spline"]
+    assert round(math.degrees(plans["spline"].bank_rad)) not in climbed["spline"]
