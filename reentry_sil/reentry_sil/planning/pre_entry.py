@@ -106,8 +106,7 @@ def _pulled_out(setup: FlightSetup, state: LoopState, bank_rad: float) -> bool:
     before that pressure. The spline profile hands over at -0.3 deg of flight-path angle, before the climb, so its
     gentlest banks no longer climb in pre-entry, though they pull out as high: such a bank's pre-entry is flown
     again with the climb rule at the pull-out (0 deg) to see whether it climbs. Without this the IXV's 10 deg was
-    kept (it climbs, and was refused, with the rule at 0 deg) and the far_from_heat_flux Monte Carlo gave 989 of
-    1000."""
+    kept, a bank that climbs (the Shuttle-style sweep refuses it)."""
     if state.pending is None or state.pending[0].dynamic_pressure_pa >= \
             setup.nodes.guidance.pre_entry_end_dynamic_pressure_pa:
         return False
