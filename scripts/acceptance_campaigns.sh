@@ -9,7 +9,8 @@
 # 300). far_from_load_factor is not flown: it is the far_from_dynamic_pressure profile bit for bit (thesis L2108;
 # tests/guidance_node/test_spline_profile.py checks it). Each campaign folder has its table, summary and plots; each
 # sweep's numbers by geometry go to OUT/<name>.report (scripts/envelope_report.py). On 2 cores: about 15 min for the
-# Shuttle-style campaigns, 4 min per spline Monte Carlo, 50-100 min per 300-entry spline sweep.
+# Shuttle-style campaigns, 4 min per spline Monte Carlo, 50-100 min per 300-entry spline sweep (the eighth session's
+# machine, about 2.5 times slower: 11-14 min per spline Monte Carlo).
 set -euo pipefail
 out=${1:?usage: scripts/acceptance_campaigns.sh OUT [JOBS] [SPLINE_SWEEP_RUNS]}
 jobs=${2:-0}
