@@ -68,6 +68,15 @@ def pre_entry_over(nav: NavigationState, params: GuidanceParameters) -> bool:
             and nav.drag_mps2 >= params.pre_entry_climb_exit_drag_mps2)
 
 
+def _low_pass(filtered: float, last_time_s: float | None, ratio: float, time_s: float, tau_s: float) -> float:
+    """A sensed-over-modelled ratio, kept within [1/1.3, 1.3], through a first-order filter of time constant
+    ``tau_s`` stepped from ``last_time_s`` (None: the first measurement starts the filter at it)."""
+    ratio = min(_RATIO_MAX, max(1.0 / _RATIO_MAX, ratio))
+    if last_time_s is None:
+        return ratio
+    return filtered + (ratio - filtered) * min(1.0, max(0.0, time_s - last_time_s) / tau_s)
+
+
 def make_profile_law(params: GuidanceParameters, model: GuidanceModel, target: GuidanceTarget) -> ProfileLaw:
     """The profile named by ``params.profile``."""
     if params.profile == "spline":
@@ -125,12 +134,8 @@ class EntryGuidance:
             return
         modelled = self.model.drag_model.drag_mps2(nav.speed_mps, nav.altitude_m)
         if modelled > _RATIO_MIN_DRAG_MPS2 and nav.drag_mps2 > _RATIO_MIN_DRAG_MPS2:
-            ratio = min(_RATIO_MAX, max(1.0 / _RATIO_MAX, nav.drag_mps2 / modelled))
-            if self._ratio_time_s is None:  # the first measurement starts the filter
-                self.drag_ratio = ratio
-            else:
-                dt = max(0.0, nav.time_s - self._ratio_time_s)
-                self.drag_ratio += (ratio - self.drag_ratio) * min(1.0, dt / tau)
+            self.drag_ratio = _low_pass(self.drag_ratio, self._ratio_time_s, nav.drag_mps2 / modelled, nav.time_s,
+                                        tau)
             self._ratio_time_s = nav.time_s
         if self._terminal_drag is None:
             self._terminal_drag = self.law.profile.terminal.drag_mps2
@@ -144,13 +149,9 @@ class EntryGuidance:
         if not (nav.drag_mps2 > _RATIO_MIN_DRAG_MPS2 and math.isfinite(nav.lift_mps2)):
             return
         _, cl, cd = self.model.drag_model.coefficients(nav.speed_mps, nav.altitude_m)
-        ratio = min(_RATIO_MAX, max(1.0 / _RATIO_MAX, (nav.lift_mps2 / nav.drag_mps2) / (cl / cd)))
-        if self._lift_ratio_time_s is None:
-            self.lift_to_drag_ratio = ratio
-        else:
-            dt = max(0.0, nav.time_s - self._lift_ratio_time_s)
-            self.lift_to_drag_ratio += (ratio - self.lift_to_drag_ratio) * min(
-                1.0, dt / self.params.lift_to_drag_filter_time_s)
+        self.lift_to_drag_ratio = _low_pass(self.lift_to_drag_ratio, self._lift_ratio_time_s,
+                                            (nav.lift_mps2 / nav.drag_mps2) / (cl / cd), nav.time_s,
+                                            self.params.lift_to_drag_filter_time_s)
         self._lift_ratio_time_s = nav.time_s
 
     @property
