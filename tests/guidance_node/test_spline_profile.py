@@ -341,3 +341,30 @@ def test_a_blocked_rigid_group_moves_its_free_nodes_toward_the_limitation(model)
     np.testing.assert_allclose(fraction, fraction[0], rtol=1e-9)
     assert np.max(-moved) <= GuidanceParameters().spline_heat_flux_peak_step_max_mps2 + 1e-12
     assert law.predict_range(nav.speed_mps, energy) > r0
+
+
+def test_heat_flux_peak_correction_keeps_the_drag_rising_as_the_speed_falls(model):
+    """A vehicle that lofts after the handover flies long while its bank saturates; in the seed-2026 Monte Carlo
+    (far_from_heat_flux) the correction then raised node 12 some 4 m/s^2 above node 11, and each such flight
+    overshot the hump and skipped in the connection (11 of 1000 out of spec). After the handover translation,
+    asked at every step for 12 km less range than predicted while the speed falls from 7350 to 6850 m/s (as such
+    a flight did), the corrected nodes 11-14 must stay in order (node k >= node k + 1: the drag never falls as
+    the speed falls), the bound must be reached (nodes 11 and 12 equal: the test exercises it) and the drag
+    must still go up (less range)."""
+    from guidance_node.drag_model import specific_energy_jpkg
+    from guidance_node.navigation_state import NavigationState
+    from reentry_common.topics import GuidancePhase as Phase
+
+    law = law_for(model, "far_from_heat_flux")
+    nav = NavigationState(340.0, 0.0, 0.0, 80_300.0, 7360.0, math.radians(-0.3), 0.0, 1.45, 480.0)
+    energy = specific_energy_jpkg(nav.speed_mps, nav.altitude_m)
+    law.prepare(Phase.PRE_ENTRY, Phase.HEAT_FLUX_PEAK, nav, energy)
+    law.correct(Phase.HEAT_FLUX_PEAK, nav.speed_mps, energy, 4_620_000.0)  # the handover translation
+    start = law.d.copy()
+    reached = 0
+    for speed in np.linspace(7350.0, 6850.0, 300):
+        law.correct(Phase.HEAT_FLUX_PEAK, speed, energy, law.predict_range(speed, energy) - 12_000.0)
+        assert np.all(np.diff(law.d[10:14]) <= 1e-12), law.d[10:14]
+        reached += law.d[11] == pytest.approx(law.d[10], abs=1e-9)
+    assert reached > 50
+    assert np.all(law.d[3:13] > start[3:13])
