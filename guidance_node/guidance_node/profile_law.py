@@ -19,6 +19,7 @@ Two implementations, picked by ``guidance_node.profile``: ``shuttle``
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from dataclasses import replace
 from typing import Any
 
 from reentry_common.topics import GuidancePhase
@@ -76,6 +77,11 @@ class ProfileLaw(ABC):
         """The guidance parameters the shared logic (the end of pre-entry, the lateral logic) flies with this
         profile (by default ``params``)."""
         return params
+
+    def ending_pre_entry_at_pull_out(self, params: Any) -> Any:
+        """``params`` with this profile's pre-entry ending on the climb rule at the pull-out (0 deg of
+        flight-path angle): how the pre-entry sweep sees whether a bank climbs (reentry_sil.planning.pre_entry)."""
+        return replace(params, pre_entry_climb_exit_flight_path_angle_deg=0.0)
 
     @abstractmethod
     def status_values(self) -> tuple[tuple[str, float], ...]:

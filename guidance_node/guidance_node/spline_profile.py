@@ -347,6 +347,10 @@ class SplineProfileLaw(ProfileLaw):
                        pre_entry_climb_exit_flight_path_angle_deg=
                        params.spline_pre_entry_climb_exit_flight_path_angle_deg)
 
+    def ending_pre_entry_at_pull_out(self, params: GuidanceParameters) -> GuidanceParameters:
+        return replace(super().ending_pre_entry_at_pull_out(params),
+                       spline_pre_entry_climb_exit_flight_path_angle_deg=0.0)
+
     def status_values(self) -> tuple[tuple[str, float], ...]:
         pr = self.profile
         drags = pr.drags_mps2

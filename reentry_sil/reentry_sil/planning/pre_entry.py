@@ -110,8 +110,7 @@ def _pulled_out(setup: FlightSetup, state: LoopState, bank_rad: float) -> bool:
     if state.pending is None or state.pending[0].dynamic_pressure_pa >= \
             setup.nodes.guidance.pre_entry_end_dynamic_pressure_pa:
         return False
-    at_pull_out = replace(setup.nodes.guidance, pre_entry_climb_exit_flight_path_angle_deg=0.0,
-                          spline_pre_entry_climb_exit_flight_path_angle_deg=0.0)
+    at_pull_out = state.guidance.law.ending_pre_entry_at_pull_out(setup.nodes.guidance)
     again = fly_pre_entry(setup.with_parameters(guidance=at_pull_out), bank_rad)
     return any(p.flight_path_angle_rad > 0.0 for p in again.points)
 
