@@ -20,7 +20,8 @@ A correction parameter k moves the nodes along a direction u; its change is
 range error, and the variable gain ``K_j`` of eq. 98 (the fraction of the remaining predicted
 range flown on the parameter's segments); ``|dk|`` is saturated per step and bounded so that the
 part of the profile still to be flown stays within the limitations (eqs. 96-97, on the corridor
-grid, not only at the segment ends). The range is recomputed after every parameter (thesis: "with
+grid, not only at the segment ends), with nodes 11-14 kept in order (node k >= node k + 1: the drag does
+not fall as the speed falls before the connection). The range is recomputed after every parameter (thesis: "with
 the updated error"). At the first closed-loop step the straight-line nodes are translated rigidly to
 zero the range error (thesis 4.5 stage 1, here by Newton on the predicted range instead of by
 simulation); where a limitation stops them, nodes move toward it until the profile's range is the range to
@@ -417,8 +418,9 @@ class SplineProfileLaw(ProfileLaw):
 
     def _bounds(self, u: np.ndarray, speed: float) -> tuple[float, float]:
         """Range of the shift along u keeping the profile to be flown (V4 to V) within the limitations
-        (eqs. 96-97 on every limit sample, not only the segment ends). A sample already outside (the
-        limitations move with the speed grid) may only be brought back: zero is always allowed.
+        (eqs. 96-97 on every limit sample, not only the segment ends) and nodes 11-14 in order. A sample
+        already outside (the limitations move with the speed grid), or a pair out of order, may only be brought
+        back: zero is always allowed.
 
         A sample whose basis row does not see u (``rows @ u`` zero) bounds nothing, and each row's product
         is its own: the heat-flux-peak rows the handover leaves pending (zero) are such samples for a u that
