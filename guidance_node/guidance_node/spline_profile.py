@@ -472,11 +472,13 @@ class SplineProfileLaw(ProfileLaw):
     def _toward_limitation(self, u: np.ndarray, dr: float, speed: float, part, step_max: float) -> None:
         """The rest ``dr`` of a rigid group's range change that a limitation blocked: the group's nodes move
         toward the limitation on that side, each in proportion to its distance to it (a node on it stays), no
-        node by more than ``step_max``; only the nodes whose move changes the range the right way (with
-        not-a-knot splines a node can act against its neighbours: raising node 9 bends the connection down)."""
+        node by more than ``step_max``. All of them, also a node whose move alone acts against the range (with
+        not-a-knot splines raising node 9 bends the connection down): the step is sized on their sum. Leaving
+        such a node out of one direction only ratchets it: each cycle of a rigid shift up and this move down
+        left node 9 higher, a hump the vehicle overshot near the ceiling at low speed."""
         _, _, grad = self._range(self.d, speed, part)
         w = self._limitation_at_nodes(dr > 0.0) - self.d
-        w = np.where((u != 0.0) & (grad * w * dr > 0.0), w, 0.0)
+        w = np.where(u != 0.0, w, 0.0)
         sens, reach = float(grad @ w), float(np.max(np.abs(w)))
         if not abs(sens) > 0.0 or not reach > 0.0:
             return

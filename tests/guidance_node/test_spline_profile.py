@@ -316,9 +316,10 @@ def test_toward_the_lower_limitation_the_straight_line_goes_onto_it_before_the_h
 def test_a_blocked_rigid_group_moves_its_free_nodes_toward_the_limitation(model):
     """The shallow mode rests nodes 4 and 5 on the lower limitation, so the heat-flux-peak phase's rigid shift
     of nodes 4-10 cannot go down. Asked for 100 km more range, the step passes to the nodes whose lowering adds
-    range: those on the limitation stay, node 9 is not lowered (with not-a-knot splines lowering it bends the
-    connection up: here dR/dd9 > 0), the moved ones move by one fraction of their distance to the limitation,
-    none by more than the phase's step limit, and the predicted range grows."""
+    range: those on the limitation stay, the others (node 9 too, although with not-a-knot splines lowering it
+    alone bends the connection up: here dR/dd9 > 0) move by one fraction of their distance to the limitation,
+    none by more than the phase's step limit, and the predicted range grows. (Until the ninth session node 9
+    was left out: see the next test.)"""
     from guidance_node.drag_model import specific_energy_jpkg
     from guidance_node.navigation_state import NavigationState
     from reentry_common.topics import GuidancePhase as Phase
@@ -334,9 +335,9 @@ def test_a_blocked_rigid_group_moves_its_free_nodes_toward_the_limitation(model)
     law.correct(Phase.HEAT_FLUX_PEAK, nav.speed_mps, energy, r0 + 100_000.0)
     moved = law.d[3:10] - before[3:10]
     assert moved[0] == 0.0 and moved[1] == 0.0  # nodes 4 and 5 stay on the limitation
-    assert moved[5] >= 0.0  # node 9 is not lowered (that would shorten the range)
+    assert law._range(law.d, nav.speed_mps)[2][8] > 0.0  # dR/dd9 > 0: node 9 alone acts against the others
     down = moved < 0.0
-    assert down.sum() >= 3
+    assert down[5] and down.sum() >= 3  # node 9 comes down with them
     fraction = moved[down] / (lower[3:10][down] - before[3:10][down])
     np.testing.assert_allclose(fraction, fraction[0], rtol=1e-9)
     assert np.max(-moved) <= GuidanceParameters().spline_heat_flux_peak_step_max_mps2 + 1e-12
@@ -368,3 +369,34 @@ def test_heat_flux_peak_correction_keeps_the_drag_rising_as_the_speed_falls(mode
         reached += law.d[11] == pytest.approx(law.d[10], abs=1e-9)
     assert reached > 50
     assert np.all(law.d[3:13] > start[3:13])
+
+
+def test_cycles_of_more_and_less_range_do_not_build_a_hump_at_node_9(model):
+    """The shallow modes' nodes 4 and 5 rest on the lower limitation, so for more range the rigid shift of nodes
+    4-10 is blocked and its step passes to the free nodes (previous test). If node 9 were left out there (its
+    move alone acts against the range), each cycle of less range (the rigid shift up) and more range (the
+    others down) would leave it higher: sweep case 93 of seed 61 (shallow, 40 % of its band) reached the
+    straight line with node 9 2.5 m/s^2 above nodes 8 and 10, overshot it at 0 deg of bank and ended 16 km
+    short. Six cycles of 20 steps asking for 100 km less, then 100 km more range at 7300 m/s: node 9's height
+    above the mean of nodes 8 and 10 must not grow (it is 0.24 m/s^2 at the start; 1.87 with node 9 left out)."""
+    from guidance_node.drag_model import specific_energy_jpkg
+    from guidance_node.navigation_state import NavigationState
+    from reentry_common.topics import GuidancePhase as Phase
+
+    law = law_for(model, "far_from_dynamic_pressure")
+    nav = NavigationState(270.0, 0.0, 0.0, 79_800.0, 7425.0, math.radians(-0.5), 0.0, 1.48, 480.0)
+    energy = specific_energy_jpkg(nav.speed_mps, nav.altitude_m)
+    law.prepare(Phase.PRE_ENTRY, Phase.HEAT_FLUX_PEAK, nav, energy)
+    law._translated = True  # past the handover: the per-step correction
+    speed = 7300.0
+
+    def hump(d):
+        return d[8] - 0.5 * (d[7] + d[9])
+
+    start = hump(law.d)
+    for _ in range(6):
+        for sign in (-1.0, 1.0):
+            for _ in range(20):
+                law.correct(Phase.HEAT_FLUX_PEAK, speed, energy,
+                            law.predict_range(speed, energy) + sign * 100_000.0)
+        assert hump(law.d) <= start + 1e-3
