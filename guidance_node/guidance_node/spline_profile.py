@@ -440,13 +440,13 @@ class SplineProfileLaw(ProfileLaw):
         # Nodes 11-14 keep the drag non-decreasing as the speed falls (node k >= node k + 1): a drop would ask the
         # vehicle to climb at near-orbital speed right after diving onto the node above it. A pair already out of
         # order may only be brought back.
-        slack = np.maximum(self.d[10:13] - self.d[11:14], 0.0)
-        gu = u[10:13] - u[11:14]
-        up, down = gu > 1e-9, gu < -1e-9
-        if down.any():
-            d_max = min(d_max, float(np.min(slack[down] / -gu[down])))
-        if up.any():
-            d_min = max(d_min, float(np.max(-slack[up] / gu[up])))
+        d, w = self.d[10:14].tolist(), u[10:14].tolist()  # three pairs: Python floats, not numpy calls
+        for k in range(3):
+            gu = w[k] - w[k + 1]
+            if gu < -1e-9:
+                d_max = min(d_max, max(d[k] - d[k + 1], 0.0) / -gu)
+            elif gu > 1e-9:
+                d_min = max(d_min, -max(d[k] - d[k + 1], 0.0) / gu)
         if u[3] > 0.0:
             d_min = max(d_min, min(0.0, (self.node4_floor - self.d[3]) / u[3]))
         return d_min, d_max
