@@ -220,16 +220,15 @@ def test_transient_local_late_joiner_both_ways(old_zenoh_python, ours, peers):
         ["ours 1", "ours 2", "ours 3"]
 
 
-def _late_joiner_samples(python, ours, peers, topic, count, tries=2):
+def _late_joiner_samples(python, ours, peers, topic, count):
     """The samples a late advanced subscriber of the peer gets from our cache. Once, on 2 busy CI workers, the
     first late joiner got nothing in 15 s (not explained); a second late joiner is as late, and must get them."""
-    for attempt in range(tries):
+    for last in (False, True):
         late = Peer(python, "listen", ours.router, ours.domain, topic, "--latched")
         peers.append(late)
         late.line("ready")
         try:
             return [late.line("sample")["sample"] for _ in range(count)]
         except AssertionError:
-            if attempt == tries - 1:
+            if last:
                 raise
-    return []
