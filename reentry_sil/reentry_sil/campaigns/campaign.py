@@ -200,15 +200,16 @@ def run_campaign(
     interrupted = False
     try:
         for row, trajectory in run_cases(context, todo, jobs, scheduler):
+            if trajectory is not None:  # first: a row on disk has its trajectory on disk
+                _save_trajectory(out_dir, row["case_id"], trajectory)
             append_row(out_dir, row)
             done[row["case_id"]] = row
             in_spec += bool(row.get("meets_spec"))
-            if trajectory is not None:
-                _save_trajectory(out_dir, row["case_id"], trajectory)
             if progress:
                 progress(len(done), len(cases), in_spec)
     except KeyboardInterrupt:
         interrupted = True
+        done = read_rows(out_dir)  # Ctrl-C may land between a row's append and `done`: the file is the truth
     rows = write_table(out_dir, done.values())
     summary = summarise(rows, len(cases), time.perf_counter() - t0)
     summary["kind"] = inputs.kind

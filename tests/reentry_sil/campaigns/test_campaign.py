@@ -79,6 +79,28 @@ def test_an_interrupted_campaign_resumed_equals_an_uninterrupted_one(inputs, one
     assert (out / "runs.csv").read_bytes() == (one_worker[0] / "runs.csv").read_bytes()
 
 
+def test_ctrl_c_just_after_a_row_is_appended_keeps_that_row_in_the_table(inputs, tmp_path, monkeypatch):
+    """Ctrl-C lands anywhere, also between a row's append to rows.jsonl and its bookkeeping (seen in CI on a
+    subprocess): the table written on the way out holds every row the file holds."""
+    import reentry_sil.campaigns.campaign as campaign
+
+    real = campaign.append_row
+    calls = []
+
+    def append_then_interrupt(out_dir, row):
+        real(out_dir, row)
+        calls.append(row["case_id"])
+        if len(calls) == 2:
+            raise KeyboardInterrupt
+
+    monkeypatch.setattr(campaign, "append_row", append_then_interrupt)
+    out = tmp_path / "late"
+    with pytest.raises(CampaignInterrupted, match="2 of 4 cases flown"):
+        run_campaign(inputs, out, jobs=1)
+    assert sorted(read_rows(out)) == [0, 1]
+    assert len((out / "runs.csv").read_text().splitlines()) == 3  # header + the 2 rows of the file
+
+
 def test_a_torn_last_row_is_ignored_and_flown_again(inputs, one_worker, tmp_path):
     """A kill in the middle of an append leaves a partial line: reading skips it, so --resume flies that case."""
     out = tmp_path / "torn"
