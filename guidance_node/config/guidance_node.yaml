@@ -28,6 +28,7 @@ guidance_node:
     spline_lateral_crossrange_deadband_high_speed_km: 100.0  # with the spline profile, the cross-range deadband at the high-speed point in place of lateral_crossrange_deadband_high_speed_km [km] (0: heading deadband only) (>= 0)
     spline_lateral_crossrange_deadband_lift_gain: 5.0        # with the spline profile, lateral_crossrange_deadband_lift_gain (the cross-range deadband narrowed for a vehicle with less L/D than the guidance knows) [-] (>= 0)
     spline_pre_entry_climb_exit_flight_path_angle_deg: -0.3  # with the spline profile, pre_entry_climb_exit_flight_path_angle_deg (pre-entry ends on a climb from this flight-path angle on) [deg] (in [-5, 5])
+    spline_reachable_bank_deg: 90.0                          # after the hand-over the upper limitation is capped by the reachable drag: the drag of a flight at this constant bank from the hand-over state until it meets the upper limitation (the control node's bank_max_deg; 0: no cap) [deg] (in [0, 180])
     spline_transition_gain: 1.0                              # transition phase: constant gain on the range error [-] (in (0, 1])
     spline_transition_slope_step_max: 2.0e-08                # transition phase: largest change of the slope c per step [1/m] (> 0)
     profile: shuttle                                         # the reference profile: shuttle (thesis ch. 3) or spline (thesis ch. 4) (one of shuttle, spline)

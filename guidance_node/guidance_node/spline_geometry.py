@@ -131,6 +131,16 @@ class Limitations:
     def upper_at(self, v):
         return np.interp(v, self.velocity_mps, self.upper_mps2)
 
+    def capped_above(self, speeds_mps: np.ndarray, drags_mps2: np.ndarray) -> "Limitations":
+        """These limitations with the upper one no higher than the curve (speeds descending) over the curve's
+        speeds (thesis Fig. 90: the reachable drag, :mod:`guidance_node.reachable_drag`), never below the lower."""
+        v = self.velocity_mps
+        on = (v >= speeds_mps[-1]) & (v <= speeds_mps[0])
+        cap = np.interp(v[on], speeds_mps[::-1], drags_mps2[::-1])
+        upper = self.upper_mps2.copy()
+        upper[on] = np.maximum(np.minimum(upper[on], cap), self.lower_mps2[on])
+        return Limitations(v, self.lower_mps2, upper)
+
 
 def limitations(mode: str, corridor: GuidanceCorridor, node_v: np.ndarray, params) -> Limitations:
     """The limitations of thesis 4.1 (L2153-L2207, design note 3.3).

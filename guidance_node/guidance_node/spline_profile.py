@@ -55,6 +55,7 @@ from .parameters import GuidanceParameters
 from .profile_bounds import clamp, transition_slope_bounds
 from .profile_law import ProfileLaw
 from .range_prediction import transition_range_derivative, transition_range_m
+from .reachable_drag import reachable_drag
 from .reference_profile import TerminalPoint, terminal_point
 from .spline_geometry import (
     NODE_COUNT,
@@ -217,6 +218,19 @@ class SplineProfileLaw(ProfileLaw):
         self.d[13] = float(min(max(drag, self.limits.lower_at(v[13])), self.limits.upper_at(v[13])))  # np.clip
         self._set_speeds(v)
 
+    def _cap_at_reachable_drag(self, nav: NavigationState) -> None:
+        """The upper limitation no higher than the reachable drag from the hand-over state (thesis Fig. 90,
+        :mod:`guidance_node.reachable_drag`), down to where that curve meets it or to V10: a profile above it
+        cannot be flown, so the correction may not raise it there, and where the profile already lies above it may
+        only lower it (:meth:`_bounds`)."""
+        v, d = reachable_drag(self.model.drag_model, nav.altitude_m, nav.speed_mps, nav.flight_path_angle_rad,
+                              nav.latitude_rad, nav.heading_rad, math.radians(self.params.spline_reachable_bank_deg),
+                              lambda s: float(self.limits.upper_at(s)), float(self.speeds[9]))
+        self.reachable_speeds_mps, self.reachable_drags_mps2 = v, d
+        self.limits = self.limits.capped_above(v, d)
+        if self.limit_v is not None:  # the samples and their rows are kept (only node 14 moved): new values
+            self.limit_upper = self.limits.upper_at(self.limit_v)
+
     def _set_speeds(self, v: np.ndarray) -> None:
         """New node speeds: the basis and the quadrature; the limit samples (corridor grid and nodes, V4 to V14)
         and their basis rows wait for the first bound that needs them or the next pre-entry step
@@ -289,6 +303,8 @@ class SplineProfileLaw(ProfileLaw):
             self._integrate_heat_load(nav)
         if previous == Phase.PRE_ENTRY and phase != Phase.PRE_ENTRY:
             self._start_at(speed, nav.drag_mps2)
+            if p.spline_reachable_bank_deg > 0.0:
+                self._cap_at_reachable_drag(nav)
         elif phase == Phase.PRE_ENTRY and not self._built_this_step:
             self._fill_limit_rows()  # the build's deferred rows, in a pre-entry step (no correction: spare time)
         self._built_this_step = False
