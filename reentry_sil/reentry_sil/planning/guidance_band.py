@@ -18,7 +18,9 @@ ground's view of the run, each flight with its own pre-entry sweep, as a run wou
    that flight misses the spec (range, miss distance, terminal state, limits: an edge flight has
    neither the range authority nor, with the bank near wings-level, the lateral authority to
    remove a heading offset), the accepted edge moves inward by ``_EDGE_STEP`` of the band, up to
-   ``_EDGE_TRIES`` times and never past the other edge. If no try meets the spec the accepted band
+   ``_EDGE_TRIES`` times and never past the other edge; a try that meets the spec after one that missed is
+   then halved toward the missed one ``_EDGE_BISECTIONS`` times, each half kept if flown to the spec (the edge
+   to a hundredth of the band instead of 4 %). If no try meets the spec the accepted band
    is empty and every target from the entry point is refused. So `run` never accepts a target at
    an edge it has not flown to the spec. (Until the seventh session the fifth try was kept even when
    it missed: 67 of the 146 flown entries of the 300-entry equidistant sweep of seed 61 took that
@@ -43,6 +45,7 @@ _FAR_KM = 20_000.0  # beyond any entry's reach: the correction keeps asking for 
 _NEAR_TRIES = 6  # near-edge aims: the physical near edge, then out by a tenth of the physical band each
 _EDGE_TRIES = 12  # accepted-edge checks: the band less its margin, then inward by _EDGE_STEP of the band each
 _EDGE_STEP = 0.04
+_EDGE_BISECTIONS = 2  # an edge found after a missed try is halved toward it twice: a hundredth of the band
 
 
 @dataclass(frozen=True)
@@ -97,13 +100,21 @@ def _fly(setup: FlightSetup, distance_km: float) -> _Flown:
 
 
 def _accepted_edge(setup: FlightSetup, start_km: float, inward_km: float, limit_km: float) -> float:
-    """The first of ``start_km``, ``start_km + inward_km``, ... (not past ``limit_km``) flown to the spec; NaN if
-    none was."""
+    """The first of ``start_km``, ``start_km + inward_km``, ... (not past ``limit_km``) flown to the spec, then
+    halved ``_EDGE_BISECTIONS`` times toward the try before it (which missed): the outermost of those flown to the
+    spec; NaN if no try was."""
     for i in range(_EDGE_TRIES):
         km = start_km + i * inward_km
         if (km - limit_km) * inward_km > 0.0:
             break
         if _fly(setup, km).meets_spec:
+            missed = km - inward_km if i > 0 else None
+            for _ in range(_EDGE_BISECTIONS if missed is not None else 0):
+                mid = 0.5 * (missed + km)
+                if _fly(setup, mid).meets_spec:
+                    km = mid
+                else:
+                    missed = mid
             return km
     return math.nan
 

@@ -91,7 +91,8 @@ def test_the_accepted_near_edge_of_a_steep_polar_entry_is_flown_inside_the_corri
 def test_the_band_search_moves_the_near_aim_out_and_the_accepted_edges_in(repo, monkeypatch):
     """The search logic alone (flights replaced by a stand-in with known answers): a near flight over a limit
     moves the aim out by a tenth of the physical band; an accepted edge not flown to the spec moves inward by
-    4 % of the band, each until a flight passes."""
+    4 % of the band, each until a flight passes; an edge that passes after a miss is halved toward the miss twice
+    (here 7814 km misses, 7678 passes, then 7746 and 7780 pass: the edge is the stand-in's 7800 km to 1 %)."""
     import reentry_sil.planning.guidance_band as gb
 
     aims = []
@@ -106,10 +107,10 @@ def test_the_band_search_moves_the_near_aim_out_and_the_accepted_edges_in(repo, 
     band = gb.guidance_band(setup, 4000.0, 9000.0)
     width = 7950.0 - 4550.0
     assert aims == pytest.approx([gb._FAR_KM, 4000.0, 4500.0, 4550.0, 7950.0, 7950.0 - 0.04 * width,
-                                  7950.0 - 0.08 * width])
+                                  7950.0 - 0.08 * width, 7950.0 - 0.06 * width, 7950.0 - 0.05 * width])
     assert band.min_range_km == 4500.0 and band.max_range_km == 8000.0
-    assert band.accepted_min_km == 4550.0  # 4500 + 50 km margin: flown to the spec at once
-    assert band.accepted_max_km == pytest.approx(7950.0 - 0.08 * width)  # the first inward step <= 7800 km
+    assert band.accepted_min_km == 4550.0  # 4500 + 50 km margin: flown to the spec at once, nothing to halve
+    assert band.accepted_max_km == pytest.approx(7950.0 - 0.05 * width)  # 7780 km: the outermost pass
 
 
 def test_no_edge_flown_to_the_spec_leaves_the_accepted_band_empty_and_refuses_in_one_line(repo, monkeypatch):
