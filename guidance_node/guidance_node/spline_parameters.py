@@ -138,9 +138,10 @@ class SplineProfileParameters(NodeParameters):
         "Carlo cases (seed 2026), 10-56 km long with L/D 2-13 % above the guidance's. At -0.3 deg, 7 of 10 "
         "of them re-flown are in spec, and 100 of 100 in-spec cases stay so")
     spline_reachable_bank_deg: float = describe(
-        90.0, "after the hand-over the upper limitation is capped by the reachable drag: the drag of a flight at this "
-        "constant bank from the hand-over state until it meets the upper limitation (the control node's "
-        "bank_max_deg; 0: no cap) [deg]", minimum=0.0, maximum=180.0,
+        0.0, "after the hand-over the upper limitation is capped by the reachable drag: the drag of a flight at this "
+        "constant bank from the hand-over state until it meets the upper limitation (90: the control node's "
+        "bank_max_deg; 0: no cap, the shipped set: under dispersions the cap cost 4 of 300 equidistant Monte Carlo "
+        "runs, docs/guidance_control.md \"Reachable drag\") [deg]", minimum=0.0, maximum=180.0,
         source="thesis 4.5 \"limit curves\" (L3097-L3127, Figs. 89-90), integrated on board at the hand-over "
         "instead of by a ground simulation (guidance_node.reachable_drag)")
     spline_transition_gain: float = _gain(

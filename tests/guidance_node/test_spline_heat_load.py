@@ -130,8 +130,7 @@ def test_flown_and_predicted_heat_load_match_the_plants(free_flight):
 def test_a_binding_heat_load_limit_translates_the_profile_up_and_is_kept(free_flight, tmp_path):
     """A limit 3 % below the free flight's heat load: the check translates the nodes up (more drag), the
     plant's heat load ends within the limit (0.1 % for the prediction's error), the profile still to be
-    flown stays within its limitations (0.01 m/s^2, the reachable-drag cap included), and the flight, shorter,
-    still ends at the triggered Mach."""
+    flown stays within its limitations, and the flight, shorter, still ends at the triggered Mach."""
     limit = 0.97 * free_flight.points[-1].heat_load_jpm2
     flight = _flight(tmp_path, limit)
     assert flight.stop_reason == "mach_trigger"
@@ -139,19 +138,13 @@ def test_a_binding_heat_load_limit_translates_the_profile_up_and_is_kept(free_fl
     status = [dict(o.profile_status) for o in flight.guidance]
     assert sum(st["heat_load_translation_mps2"] > 0.0 for st in status) > 100
     assert all(st["heat_load_translation_mps2"] >= 0.0 for st in status)
-    law = flight.guidance_object.law
-    lim, grid = law.limits, law.model.corridor.velocity_mps
+    lim = flight.guidance_object.law.limits
     for out, pt in zip(flight.guidance, flight.points):
         if out.phase.value in ("pre_entry", "transition"):
             continue
         v = np.array(out.profile.speeds_mps)
         d = np.nan_to_num(np.array(out.profile.drags_mps2))
-        # up to the last limit sample below the vehicle (the bounds' samples: above it is the profile flown now,
-        # where the reachable-drag cap of the hand-over may rise faster than the 10 m/s grid resolves)
-        top = grid[grid <= min(pt.speed_mps, v[13])].max()
-        if top <= v[3]:
-            continue
-        x = np.linspace(v[3], top, 200)
+        x = np.linspace(v[3], min(pt.speed_mps, v[13]), 200)
         ref = SplineBasis(v).rows(x) @ d
         assert np.all(ref >= lim.lower_at(x) - 1e-2) and np.all(ref <= lim.upper_at(x) + 1e-2), out.phase
 

@@ -258,8 +258,8 @@ def test_handover_translation_reaches_the_range_to_go_past_the_straight_line_lim
     from guidance_node.navigation_state import NavigationState
     from reentry_common.topics import GuidancePhase as Phase
 
-    # the reachable-drag cap off: this hand-over state is made up, and from -0.5 deg even 90 deg of bank builds the
-    # drag too slowly for the near target (the cap's own tests: tests/guidance_node/test_reachable_drag.py)
+    # the reachable-drag cap off (as shipped): this hand-over state is made up, and from -0.5 deg even 90 deg of bank
+    # builds the drag too slowly for the near target (tests/guidance_node/test_reachable_drag.py)
     law = initial_spline_profile(GuidanceParameters(profile="spline", spline_mode=mode, spline_reachable_bank_deg=0.0),
                                  model, TARGET, V_EIP)
     nav = NavigationState(270.0, 0.0, 0.0, 79_800.0, 7425.0, math.radians(-0.5), 0.0, 1.48, 480.0)
