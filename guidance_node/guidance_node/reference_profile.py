@@ -56,6 +56,12 @@ class TerminalPoint:
     mach: float
     altitude_moved: bool  # True if the thesis' corridor check had to move the altitude
 
+    def with_drag(self, drag_mps2: float) -> "TerminalPoint":
+        """This point with another terminal drag (``dataclasses.replace`` without its field introspection:
+        the guidance adapts the terminal drag every step)."""
+        return TerminalPoint(self.speed_mps, self.altitude_m, drag_mps2, self.energy_jpkg, self.mach,
+                             self.altitude_moved)
+
 
 @dataclass(frozen=True)
 class ReferenceProfile:

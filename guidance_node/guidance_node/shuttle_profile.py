@@ -28,7 +28,6 @@ bounds: :mod:`guidance_node.profile_bounds`.
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 
 from reentry_common.topics import GuidancePhase as Phase
 
@@ -119,7 +118,7 @@ class ShuttleProfileLaw(ProfileLaw):
         return profile.constant_drag_mps2
 
     def set_terminal_drag(self, drag_mps2: float) -> None:
-        self.profile = self.profile.replace(terminal=replace(self.profile.terminal, drag_mps2=drag_mps2))
+        self.profile = self.profile.replace(terminal=self.profile.terminal.with_drag(drag_mps2))
 
     def status_values(self) -> tuple[tuple[str, float], ...]:
         p = self.profile

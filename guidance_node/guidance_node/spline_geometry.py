@@ -19,6 +19,8 @@ node is then kept within the limitations (:func:`limitations`).
 
 from __future__ import annotations
 
+import bisect
+
 import numpy as np
 
 from reentry_common.earth import STANDARD_GRAVITY_MPS2 as G0
@@ -26,19 +28,24 @@ from reentry_common.earth import STANDARD_GRAVITY_MPS2 as G0
 from .drag_model import DragModel, GuidanceCorridor
 from .spline_parameters import SHALLOW_MODES
 
-__all__ = ["NODE_COUNT", "heat_flux_end_speed", "mach_speed_on_curve", "node_speeds", "equidistant_drags",
-           "mode_node_drags", "Limitations", "limitations"]
+__all__ = ["NODE_COUNT", "heat_flux_end_candidates", "heat_flux_end_speed", "mach_speed_on_curve", "node_speeds",
+           "equidistant_drags", "mode_node_drags", "Limitations", "limitations"]
 
 NODE_COUNT = 14
 
 
-def heat_flux_end_speed(corridor: GuidanceCorridor, entry_speed_mps: float) -> float:
-    """V11: the highest speed below the entry speed where the heat-flux limit is no longer the upper limit."""
-    v = corridor.velocity_mps
-    below = (corridor.heat_flux_drag_mps2 >= corridor.pressure_load_drag_mps2) & (v < entry_speed_mps)
-    if not np.any(below):
-        return 0.75 * entry_speed_mps
-    return float(v[below].max())
+def heat_flux_end_candidates(corridor: GuidanceCorridor) -> list[float]:
+    """The corridor's speeds (ascending) where the heat-flux limit is not the upper limit: V11's candidates."""
+    return corridor.velocity_mps[corridor.heat_flux_drag_mps2 >= corridor.pressure_load_drag_mps2].tolist()
+
+
+def heat_flux_end_speed(corridor: GuidanceCorridor, entry_speed_mps: float,
+                        candidates: list[float] | None = None) -> float:
+    """V11: the highest speed below the entry speed where the heat-flux limit is no longer the upper limit
+    (``candidates``: :func:`heat_flux_end_candidates` of the corridor, if made before)."""
+    c = heat_flux_end_candidates(corridor) if candidates is None else candidates
+    i = bisect.bisect_left(c, entry_speed_mps)  # c[:i] lie below the entry speed
+    return float(c[i - 1]) if i else 0.75 * entry_speed_mps
 
 
 def mach_speed_on_curve(drag_model: DragModel, mach: float, drag_at, guess_mps: float, iterations: int = 30) -> float:

@@ -60,6 +60,7 @@ from .reference_profile import TerminalPoint, terminal_point
 from .spline_geometry import (
     NODE_COUNT,
     equidistant_drags,
+    heat_flux_end_candidates,
     heat_flux_end_speed,
     limitations,
     mach_speed_on_curve,
@@ -67,7 +68,7 @@ from .spline_geometry import (
     node_speeds,
 )
 from .spline_heat_load import heat_flux_coefficient, navigated_heat_flux_wpm2, spline_heat_load, transition_heat_load
-from .spline_range import RangeQuadrature, SplineBasis, transition_range_and_derivative
+from .spline_range import RangeQuadrature, SplineBasis, straight_line_spline, transition_range_and_derivative
 
 __all__ = ["SplineProfile", "SplineProfileLaw", "direction", "initial_spline_profile"]
 
@@ -112,17 +113,28 @@ class _NodeFourEnergy:
     def __init__(self, drag_model, v4: float):
         hs = np.arange(0.0, 150_000.0, 100.0)
         logd = np.log(np.maximum([drag_model.drag_mps2(v4, h) for h in hs], 1e-300))
-        self._x, self._h = logd[::-1], hs[::-1]  # ascending log-drag
+        self._x, self._h = logd[::-1].tolist(), hs[::-1].tolist()  # ascending log-drag
         self._e0 = 0.5 * v4 * v4
         self._last: tuple[float, tuple[float, float]] | None = None
+
+    def _altitude(self, x: float) -> float:
+        """``np.interp(x, log-drag, altitude)`` with numpy's arithmetic on Python floats (the same numbers; a
+        numpy call costs more than the interpolation)."""
+        xs, hs = self._x, self._h
+        j = bisect.bisect_right(xs, x) - 1
+        if j < 0:
+            return hs[0]
+        if j >= len(xs) - 1 or xs[j] == x:  # at or beyond the last point, or on a point
+            return hs[j]
+        return (hs[j + 1] - hs[j]) / (xs[j + 1] - xs[j]) * (x - xs[j]) + hs[j]
 
     def __call__(self, d4: float) -> tuple[float, float]:
         if self._last is not None and self._last[0] == d4:
             return self._last[1]
         x = math.log(d4)
-        h = float(np.interp(x, self._x, self._h))
+        h = self._altitude(x)
         eps = 1e-3
-        dh = (float(np.interp(x + eps, self._x, self._h)) - float(np.interp(x - eps, self._x, self._h))) / (2 * eps)
+        dh = (self._altitude(x + eps) - self._altitude(x - eps)) / (2 * eps)
         out = (self._e0 + G0 * h, G0 * dh / d4)
         self._last = (d4, out)
         return out
@@ -131,12 +143,22 @@ class _NodeFourEnergy:
 _PRE_FLIGHT: "weakref.WeakKeyDictionary[DragModel, dict]" = weakref.WeakKeyDictionary()
 
 
-def _pre_flight(params: GuidanceParameters, model: GuidanceModel,
-                target: GuidanceTarget) -> tuple[TerminalPoint, float, _NodeFourEnergy]:
-    """What the profile needs that no flight state changes: the terminal point, V4 (Mach
-    ``spline_transition_start_mach`` on the equidistant profile) and the node-4 energy table. Computed
-    once per guidance model, target and that Mach (the flights of a run and of its pre-flight sweep share
-    them), before the first guidance step instead of during it (~5 ms)."""
+@dataclass(frozen=True)
+class _PreFlight:
+    """What the profile needs that no flight state changes (:func:`_pre_flight`)."""
+
+    terminal: TerminalPoint
+    v4: float  # Mach spline_transition_start_mach on the equidistant profile
+    e4: _NodeFourEnergy
+    v11_candidates: list[float]  # heat_flux_end_candidates of the corridor
+    straight: object  # straight_line_spline of nodes 4-10 for the usual V11 (an entry faster than all candidates)
+
+
+def _pre_flight(params: GuidanceParameters, model: GuidanceModel, target: GuidanceTarget) -> _PreFlight:
+    """The terminal point, V4, the node-4 energy table, V11's candidates and the straight-line splines of the
+    usual V11 (the entry speed above every candidate, as any orbital entry is). Computed once per guidance
+    model, target and Mach of V4 (the flights of a run and of its pre-flight sweep share them), before the first
+    guidance step instead of during it (~5 ms for the first three, ~0.15 ms for the splines)."""
     c = model.corridor
     cache = _PRE_FLIGHT.setdefault(model.drag_model, {})
     key = (id(c), target.mach, target.altitude_m, params.spline_transition_start_mach)
@@ -146,8 +168,11 @@ def _pre_flight(params: GuidanceParameters, model: GuidanceModel,
                               float(np.max(c.pressure_load_drag_mps2)))
         v4 = mach_speed_on_curve(model.drag_model, params.spline_transition_start_mach,
                                  lambda v: float(equidistant_drags(c, np.array([v]))[0]), 1000.0)
-        hit = cache[key] = (c, term, v4, _NodeFourEnergy(model.drag_model, v4))
-    return hit[1:]
+        candidates = heat_flux_end_candidates(c)
+        v11 = heat_flux_end_speed(c, math.inf, candidates)
+        straight = straight_line_spline(node_speeds(term.speed_mps, v4, v11, v11 + 3.0)[3:10])
+        hit = cache[key] = (c, _PreFlight(term, v4, _NodeFourEnergy(model.drag_model, v4), candidates, straight))
+    return hit[1]
 
 
 def _heat_flux_coefficients(model: GuidanceModel) -> np.ndarray:
@@ -175,7 +200,8 @@ class SplineProfileLaw(ProfileLaw):
         self._translated = False
         self.limit_v: np.ndarray | None = None  # the limit samples, computed when needed (_fill_limit_rows)
         self._range_memo: tuple | None = None
-        self._term, self._v4, self.e4 = _pre_flight(params, model, target)
+        self._pre = _pre_flight(params, model, target)
+        self._term, self._v4, self.e4 = self._pre.terminal, self._pre.v4, self._pre.e4
         # The heat-load check (thesis L3188-L3198), on when the onboard vehicle has a heat-load limit.
         self.heat_load_limit = model.drag_model.vehicle.limits.heat_load_jpm2
         self.heat_load_check = math.isfinite(self.heat_load_limit)
@@ -193,7 +219,7 @@ class SplineProfileLaw(ProfileLaw):
         c = model.corridor
         term, v4 = self._term, self._v4
         v14 = nav.speed_mps
-        v11 = heat_flux_end_speed(c, v14)
+        v11 = heat_flux_end_speed(c, v14, self._pre.v11_candidates)
         v = node_speeds(term.speed_mps, v4, v11, v14)
         self.limits = limitations(p.spline_mode, c, v, p)
         self.node4_floor = _NODE4_FLOOR * term.drag_mps2
@@ -240,7 +266,7 @@ class SplineProfileLaw(ProfileLaw):
         so the old V14 and the grid above the new one never count again."""
         previous = getattr(self, "basis", None)
         self.speeds = v
-        self.basis = SplineBasis(v, previous)
+        self.basis = SplineBasis(v, previous, self._pre.straight)
         kept = self.basis.same_below_node_11(previous) and v[13] <= previous.speeds[13]
         self.quadrature = RangeQuadrature(self.basis, self.quadrature if kept else None)
         self._directions: dict = {}
@@ -353,7 +379,7 @@ class SplineProfileLaw(ProfileLaw):
         return float(self.basis.row(min(speed, self.speeds[13])) @ self.d)
 
     def set_terminal_drag(self, drag_mps2: float) -> None:
-        self.terminal = replace(self.terminal, drag_mps2=drag_mps2)
+        self.terminal = self.terminal.with_drag(drag_mps2)
 
     def shared_parameters(self, params: GuidanceParameters) -> GuidanceParameters:
         """The shared logic with the spline's own end of pre-entry on a climb, cross-range deadband at high speed
@@ -447,12 +473,13 @@ class SplineProfileLaw(ProfileLaw):
         rows = self.limit_rows[:m]
         dd = rows @ self.d
         b = rows @ u
-        lo = np.minimum(self.limit_lower[:m] - dd, 0.0)
-        hi = np.maximum(self.limit_upper[:m] - dd, 0.0)
-        pos, neg = b > 1e-9, b < -1e-9
-        bp, bn = b[pos], b[neg]
-        d_max = float(min(_MIN(hi[pos] / bp, initial=math.inf), _MIN(lo[neg] / bn, initial=math.inf)))
-        d_min = float(max(_MAX(lo[pos] / bp, initial=-math.inf), _MAX(hi[neg] / bn, initial=-math.inf)))
+        seen = np.abs(b) > 1e-9
+        b = b[seen]
+        lo = np.minimum(self.limit_lower[:m][seen] - dd[seen], 0.0) / b  # the shift to the lower limitation,
+        hi = np.maximum(self.limit_upper[:m][seen] - dd[seen], 0.0) / b  # the upper one (signed as b)
+        up = b > 0.0
+        d_max = float(_MIN(np.where(up, hi, lo), initial=math.inf))
+        d_min = float(_MAX(np.where(up, lo, hi), initial=-math.inf))
         # Nodes 11-14 keep the drag non-decreasing as the speed falls (node k >= node k + 1): a drop would ask the
         # vehicle to climb at near-orbital speed right after diving onto the node above it. A pair already out of
         # order may only be brought back.
@@ -475,7 +502,8 @@ class SplineProfileLaw(ProfileLaw):
             sens = float(grad @ u)
             if not sens < 0.0:
                 continue
-            share = float(per[list(intervals)].sum()) / r
+            per_list = per.tolist()
+            share = sum(per_list[i] for i in intervals) / r  # numpy's sum of under 8 terms: in order
             dr = share * gain * clamp(range_to_go - r, -err_max, err_max)
             lo, hi = self._bounds(u, speed)
             wanted = clamp(dr / sens, -step_max, step_max)

@@ -32,7 +32,7 @@ from scipy.linalg.lapack import dgtsv as _gtsv
 
 from .spline_geometry import NODE_COUNT
 
-__all__ = ["SplineBasis", "RangeAlong", "RangeQuadrature", "transition_range_and_derivative"]
+__all__ = ["SplineBasis", "RangeAlong", "RangeQuadrature", "straight_line_spline", "transition_range_and_derivative"]
 
 _GL_POINTS = 8
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(_GL_POINTS)
@@ -91,9 +91,14 @@ class _Cubic:
         self.last = n - 2
         self._inner = self.x[1:-1]
 
+    def _piece(self, v: float) -> int:
+        """The polynomial piece of speed v (the end ones extrapolate, as scipy's): ``searchsorted`` of
+        :meth:`__call__` on one speed."""
+        return min(max(bisect.bisect_right(self.breaks, v) - 1, 0), self.last)
+
     def at(self, v: float) -> np.ndarray:
         """The row at one speed (the end intervals extrapolate, as scipy's)."""
-        i = min(max(bisect.bisect_right(self.breaks, v) - 1, 0), self.last)
+        i = self._piece(v)
         c = self.c[:, i]
         dx = v - self.breaks[i]
         out = np.zeros(NODE_COUNT)
@@ -108,17 +113,39 @@ class _Cubic:
         out[:, self.cols] = ((c[0] * dx + c[1]) * dx + c[2]) * dx + c[3]
         return out
 
+    def ascending(self, v: np.ndarray) -> np.ndarray:
+        """:meth:`__call__` of ascending speeds. When the first and last lie on one piece (a quadrature
+        interval's points) that piece's coefficients are broadcast instead of gathered per speed: the same
+        numbers in a third of the time."""
+        i = self._piece(float(v[0]))
+        if i != self._piece(float(v[-1])):
+            return self(v)
+        c = self.c[:, i]
+        dx = (v - self.breaks[i])[:, None]
+        out = np.zeros((v.size, NODE_COUNT))
+        out[:, self.cols] = ((c[0] * dx + c[1]) * dx + c[2]) * dx + c[3]
+        return out
+
+
+def straight_line_spline(speeds_4_to_10: np.ndarray) -> _Cubic:
+    """The straight-line phase's splines of the unit vectors of nodes 4-10 (their speeds), for
+    :class:`SplineBasis`: they depend on those seven speeds only, which the entry state does not move."""
+    return _Cubic(speeds_4_to_10, 3)
+
 
 class SplineBasis:
     """``B(V)``: the drag of every node's unit vector at the speeds V (rows) on the three phase splines."""
 
-    def __init__(self, speeds: np.ndarray, previous: "SplineBasis | None" = None):
+    def __init__(self, speeds: np.ndarray, previous: "SplineBasis | None" = None, straight: "_Cubic | None" = None):
+        """``previous``: the basis before a change of node 14 only; ``straight``: a
+        :func:`straight_line_spline` made before (on the speeds of nodes 4-10 or not: checked)."""
         self.speeds = np.asarray(speeds, dtype=float)
         v = self.speeds
         if previous is not None and previous.speeds[:12].tolist() == v[:12].tolist():
             self.straight, self.connection = previous.straight, previous.connection  # unchanged below V12
         else:
-            self.straight = _Cubic(v[3:10], 3)
+            same = straight is not None and straight.breaks == v[3:10].tolist()
+            self.straight = straight if same else straight_line_spline(v[3:10])
             self.connection = _Cubic(v[8:12], 8)
         self.heat_flux_peak = _Cubic(v[10:14], 10)
         self._v3, self._v9, self._v10 = float(v[3]), float(v[9]), float(v[10])
@@ -153,7 +180,7 @@ class SplineBasis:
         phase spline (the points of one interval), that spline is evaluated without the phase masks."""
         first = self._spline_at(v[0]) if v.size else None
         if v.size and first is self._spline_at(v[-1]):
-            return np.zeros((v.size, NODE_COUNT)) if first is None else first(v)
+            return np.zeros((v.size, NODE_COUNT)) if first is None else first.ascending(v)
         return self.rows(v)
 
     def row(self, v: float) -> np.ndarray:

@@ -403,3 +403,44 @@ def test_cycles_of_more_and_less_range_do_not_build_a_hump_at_node_9(model):
                 law.correct(Phase.HEAT_FLUX_PEAK, speed, energy,
                             law.predict_range(speed, energy) + sign * 100_000.0)
         assert hump(law.d) <= start + 1e-3
+
+
+def test_heat_flux_end_speed_is_the_highest_grid_speed_below_entry_where_heat_flux_no_longer_bounds(model):
+    """V11 from the precomputed candidates equals a plain scan of the corridor grid (the highest speed below the
+    entry speed where the heat-flux drag is at or above the pressure-load drag), for entry speeds across and
+    beyond the grid, and falls back to 3/4 of the entry speed below every candidate."""
+    from guidance_node.spline_geometry import heat_flux_end_candidates, heat_flux_end_speed
+
+    c = model.corridor
+    candidates = heat_flux_end_candidates(c)
+    grid = c.velocity_mps.tolist()
+    for entry in [grid[0] - 1.0, *grid[::37], grid[-1], grid[-1] + 500.0, 7434.85]:
+        rows = zip(grid, c.heat_flux_drag_mps2, c.pressure_load_drag_mps2)
+        scan = [v for v, hf, pl in rows if hf >= pl and v < entry]
+        expected = max(scan) if scan else 0.75 * entry
+        assert heat_flux_end_speed(c, entry, candidates) == expected == heat_flux_end_speed(c, entry)
+
+
+def test_node_four_energy_interpolates_as_numpy_bit_for_bit(model):
+    """E4(D4)'s altitude from the drag table, on Python floats, equals ``np.interp`` of the same table exactly:
+    at random log-drags inside and outside the table and at its own points."""
+    law = law_for(model)
+    table = law.e4
+    xs, hs = np.array(table._x), np.array(table._h)
+    rng = np.random.default_rng(3)
+    for x in [*rng.uniform(xs[0] - 1.0, xs[-1] + 1.0, 5000), *xs[::7], xs[0], xs[-1]]:
+        assert table._altitude(float(x)) == float(np.interp(float(x), xs, hs))
+
+
+def test_prebuilt_straight_line_spline_is_used_only_on_its_own_speeds(model):
+    """The law's basis takes the straight-line splines made before flight (the same object) when the node 4-10
+    speeds are theirs, and its rows equal a basis built afresh; a prebuilt spline of other speeds is not used."""
+    from guidance_node.spline_range import straight_line_spline
+
+    law = law_for(model)
+    assert law.basis.straight is law._pre.straight
+    v = law.speeds
+    x = np.linspace(v[3], v[13], 301)
+    assert np.array_equal(law.basis.rows(x), SplineBasis(v).rows(x))
+    other = straight_line_spline(v[3:10] + 1.0)
+    assert SplineBasis(v, straight=other).straight is not other
