@@ -217,15 +217,17 @@ class RangeQuadrature:
         half = 0.5 * (hi - lo)
         self.points = ((0.5 * (lo + hi))[:, None] + half[:, None] * _GL_X[None, :])  # (10, n)
         self.weights = half[:, None] * _GL_W[None, :]
+        # The Gauss points lie inside their intervals, each on one piece of its phase spline: 0-5 on the straight
+        # line, 6 the connection, 7-9 the heat-flux peak.
+        self.rows = np.empty((10, _GL_POINTS, NODE_COUNT))
         if previous is not None and basis.same_below_node_11(previous.basis):  # nodes 4-12 unchanged: the same points
-            self.rows = np.empty((10, _GL_POINTS, NODE_COUNT))
             self.rows[:7] = previous.rows[:7]  # intervals of nodes 4-11
-            self.rows[7:] = basis.rows_ascending(self.points[7:].ravel()).reshape(3, _GL_POINTS, NODE_COUNT)
-        else:  # the Gauss points lie inside their intervals: 0-5 on the straight line, 6 the connection, 7-9 the peak
-            self.rows = np.empty((10, _GL_POINTS, NODE_COUNT))
-            self.rows[:6] = basis.straight(self.points[:6].ravel()).reshape(6, _GL_POINTS, NODE_COUNT)
-            self.rows[6] = basis.connection(self.points[6])
-            self.rows[7:] = basis.heat_flux_peak(self.points[7:].ravel()).reshape(3, _GL_POINTS, NODE_COUNT)
+            first = 7
+        else:
+            first = 0
+        for i in range(first, 10):
+            spline = basis.straight if i < 6 else basis.connection if i == 6 else basis.heat_flux_peak
+            self.rows[i] = spline.ascending(self.points[i])
         self.vw = self.points * self.weights  # v * w
         self._rows_flat = self.rows.reshape(10 * _GL_POINTS, NODE_COUNT)
         self._vw_flat = self.vw.ravel()

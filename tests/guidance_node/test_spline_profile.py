@@ -225,6 +225,7 @@ def test_kept_rows_after_moving_node_14_equal_rows_built_afresh(model):
     fresh = SplineBasis(law.speeds)
     q = RangeQuadrature(fresh)
     assert np.array_equal(law.quadrature.rows, q.rows) and np.array_equal(law.quadrature.points, q.points)
+    assert np.array_equal(q.rows.reshape(-1, 14), fresh.rows(q.points.ravel()))  # per interval = the masked path
     expected = fresh.rows(law.limit_v)
     above = law.limit_v > law.speeds[10]
     assert np.array_equal(law.limit_rows[~above], expected[~above])  # the heat-flux-peak rows wait for a bound
