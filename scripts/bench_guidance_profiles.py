@@ -9,7 +9,11 @@ steps; the handover step, the first closed-loop one, which holds the spline's no
 translation; the largest closed-loop step of a single flight, noise included; the first step, which
 builds the profile during pre-entry).
 
-Usage: .venv/bin/python scripts/bench_guidance_profiles.py [--scenario S] [--repeat N] [--modes m1,m2]
+``--warm N`` adds the same steps warm: each repeated on N copies of its guidance state (``copy.deepcopy`` before
+the step), the least and the median over the copies; the difference to the flight's number is what running once,
+with cold caches, costs a step.
+
+Usage: .venv/bin/python scripts/bench_guidance_profiles.py [--scenario S] [--repeat N] [--modes m1,m2] [--warm N]
 Issue 12's targets: a spline guidance step <= 0.5 ms, a whole direct-mode flight <= 0.5 s.
 """
 from __future__ import annotations
@@ -63,11 +67,53 @@ def measure(scenario: Path, overrides: dict, repeat: int) -> dict:
             "bank_deg": math.degrees(bank)}
 
 
+def measure_warm(scenario: Path, overrides: dict, copies: int) -> dict:
+    """The build, handover and a heat-flux-peak step (50 steps after the handover), each timed on ``copies`` copies
+    of the guidance state it starts from: (least, median) over the copies [ms]."""
+    import copy
+
+    from guidance_node.entry_guidance import EntryGuidance
+    from reentry_sil.planning.pre_entry import plan_pre_entry_bank
+    from reentry_sil.runs.direct_loop import FlightSetup, fly_closed_loop
+
+    setup = FlightSetup.from_files(scenario, overrides=overrides)
+    bank = plan_pre_entry_bank(setup).bank_rad
+    phases = [o.phase.value for o in fly_closed_loop(setup, pre_entry_bank_rad=bank).guidance]
+    handover = next(i for i, p in enumerate(phases) if p != "pre_entry")
+    wanted = {0: "build", handover: "handover", handover + 50: "step"}
+    states: dict[str, tuple] = {}
+    original = EntryGuidance.update
+    count = iter(range(len(phases)))
+
+    def grab(self, nav):
+        i = next(count)
+        if i in wanted:
+            states[wanted[i]] = (copy.deepcopy(self), nav)
+        return original(self, nav)
+
+    EntryGuidance.update = grab
+    try:
+        fly_closed_loop(setup, pre_entry_bank_rad=bank)
+    finally:
+        EntryGuidance.update = original
+    out = {}
+    for name, (state, nav) in states.items():
+        guidance = [copy.deepcopy(state) for _ in range(copies)]
+        times = []
+        for g in guidance:
+            t0 = time.perf_counter()
+            g.update(nav)
+            times.append(time.perf_counter() - t0)
+        out[name] = (1e3 * min(times), 1e3 * statistics.median(times))
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--scenario", type=Path, default=REPO / "scenarios" / "ixv_nominal.yaml")
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--modes", default="equidistant")
+    ap.add_argument("--warm", type=int, default=0, metavar="N", help="also time the steps warm, on N state copies")
     args = ap.parse_args(argv)
     runs = [("shuttle", {})] + [(f"spline {m}", {"guidance_node": {"profile": "spline", "spline_mode": m}})
                                 for m in args.modes.split(",")]
@@ -77,6 +123,11 @@ def main(argv=None) -> int:
               f"{m['median_ms']:.3f} ms, p99 {m['p99_ms']:.3f} ms, max {m['max_ms']:.3f} ms, handover "
               f"{m['handover_ms']:.3f} ms (largest in one flight {m['max_single_ms']:.3f} ms); first step (the "
               f"build, pre-entry) {m['first_ms']:.3f} ms")
+        if args.warm > 0:
+            w = measure_warm(args.scenario, ov, args.warm)
+            print(f"{'':28s} warm ({args.warm} copies, least/median): " + ", ".join(
+                f"{k} {lo:.3f}/{med:.3f} ms" for k, (lo, med) in (("build", w["build"]), ("handover", w["handover"]),
+                                                                  ("a heat-flux-peak step", w["step"]))))
     return 0
 
 
