@@ -46,7 +46,12 @@ _VERSIONED = ("numpy", "scipy", "pyarrow", "dask", "distributed", "eclipse-zenoh
 
 
 class CampaignInterrupted(RuntimeError):
-    """Ctrl-C: the finished cases are in the table; the message says how to complete it."""
+    """Ctrl-C or SIGTERM: the finished cases are in the table; the message says how to complete it; ``interrupt``
+    is the KeyboardInterrupt that stopped the campaign."""
+
+    def __init__(self, message: str, interrupt: BaseException | None = None):
+        super().__init__(message)
+        self.interrupt = interrupt
 
 
 @dataclass(frozen=True)
@@ -184,8 +189,8 @@ def run_campaign(
     resume: bool = False,
     progress: Callable[[int, int, int], None] | None = None,
 ) -> dict:
-    """Fly the campaign into ``out_dir``; returns the summary. Ctrl-C raises :class:`CampaignInterrupted`
-    after writing the table of the finished cases."""
+    """Fly the campaign into ``out_dir``; returns the summary. Ctrl-C (or SIGTERM, which the CLI turns into a
+    KeyboardInterrupt) raises :class:`CampaignInterrupted` after writing the table of the finished cases."""
     t0 = time.perf_counter()
     out_dir.mkdir(parents=True, exist_ok=True)
     _check_folder(out_dir, inputs, resume)
@@ -197,7 +202,7 @@ def run_campaign(
     done = read_rows(out_dir)
     todo = [c for c in cases if c.case_id not in done]
     in_spec = sum(bool(r.get("meets_spec")) for r in done.values())
-    interrupted = False
+    interrupted: BaseException | None = None
     try:
         for row, trajectory in run_cases(context, todo, jobs, scheduler):
             if trajectory is not None:  # first: a row on disk has its trajectory on disk
@@ -207,17 +212,17 @@ def run_campaign(
             in_spec += bool(row.get("meets_spec"))
             if progress:
                 progress(len(done), len(cases), in_spec)
-    except KeyboardInterrupt:
-        interrupted = True
+    except KeyboardInterrupt as exc:
+        interrupted = exc
         done = read_rows(out_dir)  # Ctrl-C may land between a row's append and `done`: the file is the truth
     rows = write_table(out_dir, done.values())
     summary = summarise(rows, len(cases), time.perf_counter() - t0)
     summary["kind"] = inputs.kind
     write_json(out_dir / "summary.json", summary)
-    if interrupted:
+    if interrupted is not None:
         raise CampaignInterrupted(
             f"interrupted: {len(rows)} of {len(cases)} cases flown, their table is in "
-            f"{out_dir}; run the same command with --resume to fly the rest"
+            f"{out_dir}; run the same command with --resume to fly the rest", interrupted
         )
     return summary
 

@@ -4,8 +4,8 @@ Every backend yields ``(row, trajectory)`` per case as cases finish, in any orde
 sorted by case id afterwards, so the result does not depend on the backend or the order.
 
 * ``jobs == 1``: in this process (no pool).
-* ``jobs > 1``: a ``multiprocessing`` pool (fork); workers ignore Ctrl-C, the parent terminates
-  them on an interrupt, so no process is left.
+* ``jobs > 1``: a ``multiprocessing`` pool (fork); workers ignore Ctrl-C and die quietly on SIGTERM, the
+  parent terminates them on an interrupt (Ctrl-C or SIGTERM), so no process is left.
 * ``scheduler``: ``distributed.Client(address)``; the context is scattered once to every worker;
   a worker that dies has its cases run again by the scheduler (its ``allowed-failures``).
   No home-made distributed layer: for a Slurm/PBS cluster start the scheduler and workers with
@@ -29,6 +29,7 @@ _WORKER_CONTEXT: CampaignContext | None = None
 def _init_worker(context: CampaignContext) -> None:
     global _WORKER_CONTEXT
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent handles Ctrl-C and ends the pool
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)  # the pool ends a worker with SIGTERM: quietly, not the CLI's way
     _WORKER_CONTEXT = context
 
 

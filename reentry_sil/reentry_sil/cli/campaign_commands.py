@@ -111,7 +111,7 @@ def _run(args, inputs) -> int:
     from reentry_sil.campaigns.campaign import CampaignInterrupted, run_campaign
     from reentry_sil.campaigns.plots import draw_campaign_plots
     from reentry_sil.campaigns.results import format_summary
-    from reentry_sil.cli.main import _output_folder
+    from reentry_sil.cli.main import _output_folder, interrupted_exit_code
 
     _output_folder(args.out)  # one line if --out cannot be made or written, before any planning
 
@@ -128,7 +128,7 @@ def _run(args, inputs) -> int:
         )
     except CampaignInterrupted as exc:
         print(f"reentry-sil: {exc}", file=sys.stderr)
-        return 130
+        return interrupted_exit_code(exc.interrupt)
     print(format_summary(summary))
     files = draw_campaign_plots(args.out, metric=getattr(args, "metric", None))
     print(

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import signal
 import sys
 import time
 from pathlib import Path
@@ -26,6 +27,20 @@ from reentry_common.config import ConfigError
 
 EXIT_USAGE = 2
 PROG = "reentry-sil"
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (``kill``, ``timeout``, a CI job's time limit, ``docker stop``): stopped as Ctrl-C stops a command
+    (the launcher's nodes stopped, a campaign's table written), then exit 143."""
+
+
+def _terminate(signum, frame):
+    raise Terminated
+
+
+def interrupted_exit_code(interrupt: BaseException | None) -> int:
+    """128 + the signal: 143 after SIGTERM, 130 after Ctrl-C."""
+    return 128 + (signal.SIGTERM if isinstance(interrupt, Terminated) else signal.SIGINT)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -381,6 +396,7 @@ COMMANDS = {"montecarlo": _campaign("montecarlo"), "sweep": _campaign("sweep"),
 
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
+    previous = signal.signal(signal.SIGTERM, _terminate)
     try:
         args = parser.parse_args(argv)
         if args.command is None:
@@ -390,14 +406,16 @@ def main(argv: list[str] | None = None) -> int:
     except ConfigError as exc:
         print(f"{PROG}: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
-    except KeyboardInterrupt:
-        print(f"{PROG}: interrupted", file=sys.stderr)
-        return 130
+    except KeyboardInterrupt as exc:
+        print(f"{PROG}: {'terminated' if isinstance(exc, Terminated) else 'interrupted'}", file=sys.stderr)
+        return interrupted_exit_code(exc)
     except BrokenPipeError:  # output piped into `head` and the like: stop quietly (Python's recipe)
         import os
 
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 1
+    finally:
+        signal.signal(signal.SIGTERM, previous)  # main() called in-process (tests) leaves the caller's handler
 
 
 if __name__ == "__main__":
