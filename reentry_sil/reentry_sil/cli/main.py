@@ -396,7 +396,10 @@ COMMANDS = {"montecarlo": _campaign("montecarlo"), "sweep": _campaign("sweep"),
 
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
-    previous = signal.signal(signal.SIGTERM, _terminate)
+    try:
+        previous = signal.signal(signal.SIGTERM, _terminate)
+    except ValueError:  # main() called from a thread other than the main one: its caller handles signals
+        previous = None
     try:
         args = parser.parse_args(argv)
         if args.command is None:
@@ -415,7 +418,8 @@ def main(argv: list[str] | None = None) -> int:
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 1
     finally:
-        signal.signal(signal.SIGTERM, previous)  # main() called in-process (tests) leaves the caller's handler
+        if previous is not None:  # main() called in-process (tests) leaves the caller's handler
+            signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":
