@@ -151,7 +151,7 @@ class _PreFlight:
     v4: float  # Mach spline_transition_start_mach on the equidistant profile
     e4: _NodeFourEnergy
     v11_candidates: list[float]  # heat_flux_end_candidates of the corridor
-    straight: object  # straight_line_spline of nodes 4-10 for the usual V11 (an entry faster than all candidates)
+    straight: object  # straight_line_spline of nodes 4-10 for the usual V11 (entry faster than every candidate)
 
 
 def _pre_flight(params: GuidanceParameters, model: GuidanceModel, target: GuidanceTarget) -> _PreFlight:
@@ -169,8 +169,10 @@ def _pre_flight(params: GuidanceParameters, model: GuidanceModel, target: Guidan
         v4 = mach_speed_on_curve(model.drag_model, params.spline_transition_start_mach,
                                  lambda v: float(equidistant_drags(c, np.array([v]))[0]), 1000.0)
         candidates = heat_flux_end_candidates(c)
-        v11 = heat_flux_end_speed(c, math.inf, candidates)
-        straight = straight_line_spline(node_speeds(term.speed_mps, v4, v11, v11 + 3.0)[3:10])
+        straight = None  # no candidate: V11 follows the entry speed (heat_flux_end_speed), made in the build
+        if candidates:
+            v11 = heat_flux_end_speed(c, math.inf, candidates)
+            straight = straight_line_spline(node_speeds(term.speed_mps, v4, v11, v11 + 3.0)[3:10])
         hit = cache[key] = (c, _PreFlight(term, v4, _NodeFourEnergy(model.drag_model, v4), candidates, straight))
     return hit[1]
 
