@@ -68,8 +68,8 @@ def measure(scenario: Path, overrides: dict, repeat: int) -> dict:
 
 
 def measure_warm(scenario: Path, overrides: dict, copies: int) -> dict:
-    """The build, handover and a heat-flux-peak step (50 steps after the handover), each timed on ``copies`` copies
-    of the guidance state it starts from: (least, median) over the copies [ms]."""
+    """The build, the handover and the step 50 steps after it (spline: a heat-flux-peak one), each timed on ``copies``
+    copies of the guidance state it starts from: (least, median) over the copies [ms]."""
     import copy
 
     from guidance_node.entry_guidance import EntryGuidance
@@ -127,7 +127,7 @@ def main(argv=None) -> int:
             w = measure_warm(args.scenario, ov, args.warm)
             print(f"{'':28s} warm ({args.warm} copies, least/median): " + ", ".join(
                 f"{k} {lo:.3f}/{med:.3f} ms" for k, (lo, med) in (("build", w["build"]), ("handover", w["handover"]),
-                                                                  ("a heat-flux-peak step", w["step"]))))
+                                                                  ("the step 50 after it", w["step"]))))
     return 0
 
 
