@@ -71,6 +71,12 @@ class DragModel:
         _, _, cd = self.vehicle.aero_coefficients(speed_mps / a)
         return self._k * rho * speed_mps * speed_mps * cd
 
+    def drag_and_lift_to_drag(self, speed_mps: float, altitude_m: float) -> tuple[float, float]:
+        """(D, CL/CD) at this speed and altitude, from one atmosphere and one aerodynamic lookup."""
+        rho, a = self.atmosphere.density_and_speed_of_sound(altitude_m)
+        _, cl, cd = self.vehicle.aero_coefficients(speed_mps / a)
+        return self._k * rho * speed_mps * speed_mps * cd, cl / cd
+
     def altitude_for_drag(self, speed_mps: float, drag_mps2: float) -> float:
         """The altitude [m] at which the vehicle at this speed has this drag (D decreases with h).
 

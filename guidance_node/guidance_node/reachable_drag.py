@@ -37,17 +37,15 @@ __all__ = ["reachable_drag"]
 def _rates(drag_model: DragModel, cos_bank: float, eastward: float, latitude: float):
     """The state rates and the drag at (h, V, gamma): one atmosphere and one aerodynamic lookup per call."""
     mu, re, w = WGS84.mu_m3ps2, WGS84.equatorial_radius_m, WGS84.rotation_rate_rps
-    atmosphere, vehicle, k = drag_model.atmosphere, drag_model.vehicle, drag_model._k
+    drag_and_lift_to_drag = drag_model.drag_and_lift_to_drag
 
     def f(h: float, v: float, gamma: float) -> tuple[float, float, float, float]:
         r = re + h
         g = mu / (r * r)
-        rho, a = atmosphere.density_and_speed_of_sound(h)
-        _, cl, cd = vehicle.aero_coefficients(v / a)
-        d = k * rho * v * v * cd
+        d, lift_to_drag = drag_and_lift_to_drag(v, h)
         g_eff = rotating_earth_effective_gravity_mps2(g, v, r, eastward, latitude, w)
         sg, cg = math.sin(gamma), math.cos(gamma)
-        return v * sg, -d - g * sg, (d * cl / cd * cos_bank - (g_eff - v * v / r) * cg) / v, d
+        return v * sg, -d - g * sg, (d * lift_to_drag * cos_bank - (g_eff - v * v / r) * cg) / v, d
 
     return f
 

@@ -203,7 +203,7 @@ class SplineProfileLaw(ProfileLaw):
         self.limit_v: np.ndarray | None = None  # the limit samples, computed when needed (_fill_limit_rows)
         self._range_memo: tuple | None = None
         self._pre = _pre_flight(params, model, target)
-        self._term, self._v4, self.e4 = self._pre.terminal, self._pre.v4, self._pre.e4
+        self.e4 = self._pre.e4
         # The heat-load check (thesis L3188-L3198), on when the onboard vehicle has a heat-load limit.
         self.heat_load_limit = model.drag_model.vehicle.limits.heat_load_jpm2
         self.heat_load_check = math.isfinite(self.heat_load_limit)
@@ -219,7 +219,7 @@ class SplineProfileLaw(ProfileLaw):
     def build(self, nav: NavigationState) -> None:
         p, model = self.params, self.model
         c = model.corridor
-        term, v4 = self._term, self._v4
+        term, v4 = self._pre.terminal, self._pre.v4
         v14 = nav.speed_mps
         v11 = heat_flux_end_speed(c, v14, self._pre.v11_candidates)
         v = node_speeds(term.speed_mps, v4, v11, v14)

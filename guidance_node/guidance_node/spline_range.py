@@ -107,11 +107,7 @@ class _Cubic:
 
     def __call__(self, v: np.ndarray) -> np.ndarray:
         i = np.searchsorted(self._inner, v, side="right")  # the interval, the end ones extended (0 to n - 2)
-        c = self.c[:, i]
-        dx = (v - self.x[i])[:, None]
-        out = np.zeros((v.size, NODE_COUNT))
-        out[:, self.cols] = ((c[0] * dx + c[1]) * dx + c[2]) * dx + c[3]
-        return out
+        return self._rows(self.c[:, i], (v - self.x[i])[:, None])
 
     def ascending(self, v: np.ndarray) -> np.ndarray:
         """:meth:`__call__` of ascending speeds. When the first and last lie on one piece (a quadrature
@@ -120,9 +116,11 @@ class _Cubic:
         i = self._piece(float(v[0]))
         if i != self._piece(float(v[-1])):
             return self(v)
-        c = self.c[:, i]
-        dx = (v - self.breaks[i])[:, None]
-        out = np.zeros((v.size, NODE_COUNT))
+        return self._rows(self.c[:, i], (v - self.breaks[i])[:, None])
+
+    def _rows(self, c: np.ndarray, dx: np.ndarray) -> np.ndarray:
+        """Horner on the coefficients ``c`` (per speed, or one piece's broadcast) at the offsets ``dx`` (a column)."""
+        out = np.zeros((dx.shape[0], NODE_COUNT))
         out[:, self.cols] = ((c[0] * dx + c[1]) * dx + c[2]) * dx + c[3]
         return out
 

@@ -108,8 +108,8 @@ def _accepted_edge(setup: FlightSetup, start_km: float, inward_km: float, limit_
         if (km - limit_km) * inward_km > 0.0:
             break
         if _fly(setup, km).meets_spec:
-            missed = km - inward_km if i > 0 else None
-            for _ in range(_EDGE_BISECTIONS if missed is not None else 0):
+            missed = km - inward_km  # the try before, if there was one
+            for _ in range(_EDGE_BISECTIONS if i > 0 else 0):
                 mid = 0.5 * (missed + km)
                 if _fly(setup, mid).meets_spec:
                     km = mid
