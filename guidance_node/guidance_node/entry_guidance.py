@@ -3,7 +3,9 @@
 One call of :meth:`EntryGuidance.update` per guidance step (1 Hz) with the navigation state
 returns the drag reference and the bank sign for the controller, or, in pre-entry, the bank
 to hold. What every profile shares lives here: the pre-entry phase (constant bank sigma0 until
-q >= 478.8 Pa, thesis 3.1), the range to go (great circle to the target, thesis eq. 76) and the
+q >= 478.8 Pa, thesis 3.1), the range to go (great circle to the target, thesis eq. 76; the
+longitudinal guidance aims ``range_aim_offset_km`` short of it, an offset the pre-flight plan
+measures by flying the closed loop on the ground: :mod:`reentry_sil.planning.pre_entry`) and the
 lateral logic (:mod:`guidance_node.lateral`). The profile itself (its phases after pre-entry, its
 range prediction and correction) is one implementation of
 :class:`~guidance_node.profile_law.ProfileLaw`, picked by the parameter ``profile``:
@@ -46,7 +48,7 @@ class GuidanceOutput(NamedTuple):
     hold_bank_rad: float  # pre-entry: the bank magnitude to hold; else NaN (close the drag loop)
     range_to_go_m: float
     predicted_range_m: float
-    range_error_m: float  # R_togo - R_pred before this step's correction
+    range_error_m: float  # R_togo - aim offset - R_pred before this step's correction
     heading_error_rad: float
     heading_deadband_rad: float
     reversal: bool
@@ -115,6 +117,7 @@ class EntryGuidance:
         self.law = make_profile_law(params, model, target)
         self.shared_params = self.law.shared_parameters(params)  # pre-entry's end, lateral logic
         self.lateral = LateralGuidance(self.shared_params)
+        self._aim_offset_m = 1000.0 * params.range_aim_offset_km  # the plan's: aim short (+) or beyond (-)
         self.drag_ratio = 1.0  # sensed over modelled drag, low-pass filtered after pre-entry
         self._ratio_time_s: float | None = None  # the time of its last update
         self._terminal_drag: float | None = None  # the nominal terminal drag, kept at the first step after pre-entry
@@ -186,10 +189,11 @@ class EntryGuidance:
         if phase != Phase.PRE_ENTRY:
             self._adapt_terminal_drag(nav)
             self._estimate_lift_to_drag(nav)
+        aimed = range_to_go - self._aim_offset_m  # the range the longitudinal guidance aims to fly
         predicted = law.predict_range(speed, energy)
-        range_error = range_to_go - predicted
+        range_error = aimed - predicted
         if phase != Phase.PRE_ENTRY:
-            law.correct(phase, speed, energy, range_to_go)
+            law.correct(phase, speed, energy, aimed)
         drag_ref = law.evaluate(phase, speed, energy)
 
         heading_error = heading_error_rad(

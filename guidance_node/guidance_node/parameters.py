@@ -114,6 +114,28 @@ class GuidanceParameters(SplineProfileParameters):
         minimum=0.0,
         source="this project (issue 13): the correction's room to converge (docs/campaigns.md)",
     )
+    range_aim_offset_km: float = describe(
+        0.0,
+        "the longitudinal guidance aims this much short of the target's range to go (negative: beyond it); set by "
+        "the pre-flight plan from its closed-loop ground flight (plan_aim_tolerance_km) [km]",
+        minimum=-200.0,
+        maximum=200.0,
+        source="this project (issue 13): near a band's edge the range prediction does not see the vehicle's lag "
+        "behind a steep profile nor the drag its bank reversals cost; the ground flight measures both",
+    )
+    plan_aim_tolerance_km: float = describe(
+        5.0,
+        "a pre-flight plan whose closed-loop ground flight ends farther than this from the target's range flies "
+        "again with an aim offset (range_aim_offset_km), up to plan_aim_iterations times [km]",
+        minimum=0.0,
+        exclusive_minimum=True,
+        source="this project (issue 13): half the range spec (10 km); nominal flights end within 1-2 km and fly "
+        "no offset",
+    )
+    plan_aim_iterations: int = describe(
+        3, "ground flights of the pre-flight plan's aim-offset search (0: no offset) [-]", minimum=0,
+        source="this project (issue 13): a secant search; the flown range's slope in the aim is 0.6-1",
+    )
     pre_entry_bank_deg: float = describe(
         40.0,
         "bank magnitude held in pre-entry when no pre-flight plan gives one [deg]",

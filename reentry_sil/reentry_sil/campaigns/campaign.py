@@ -114,6 +114,7 @@ def prepare_campaign(inputs: CampaignInputs) -> tuple[CampaignContext, list[Case
     setup = prepare_mission(scenario_path, vehicle, inputs.overrides)
     record["plan"] = {
         "pre_entry_bank_deg": setup.params["guidance_node"]["pre_entry_bank_deg"],
+        "range_aim_offset_km": setup.params["guidance_node"]["range_aim_offset_km"],
         "bands_km": setup.reach.as_dict(),
     }
     lim = setup.vehicle.limits

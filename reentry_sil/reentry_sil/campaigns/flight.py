@@ -131,8 +131,7 @@ def _plan(setup: FlightSetup, params: dict, bands=None) -> tuple[dict, dict]:
     from reentry_sil.planning.reach import check_reach
 
     r = bands if bands is not None else check_reach(setup)
-    bank = math.degrees(plan_pre_entry_bank(setup).bank_rad)
-    return merge_overrides(params, {"guidance_node": {"pre_entry_bank_deg": bank}}), r.as_dict()
+    return merge_overrides(params, {"guidance_node": plan_pre_entry_bank(setup).parameters()}), r.as_dict()
 
 
 def _target_columns(setup: FlightSetup) -> dict[str, float]:
@@ -182,6 +181,7 @@ def _row(case: Case, setup: FlightSetup, result, plan_info: dict) -> dict[str, A
         "heat_load_jpm2": t["heat_load_jpm2"],
         "limits_exceeded": ",".join(t["limits_exceeded"]),
         "pre_entry_bank_deg": nodes.guidance.pre_entry_bank_deg,
+        "range_aim_offset_km": nodes.guidance.range_aim_offset_km,
         "pre_entry_end_s": pre_entry_s,
         "reversals": int(result.guidance_object.lateral.reversals),
         "drag_error_integral_mps": float(sum(abs(e) for e in tracking) * dt),

@@ -208,7 +208,8 @@ def run_campaign_case(args) -> int:
                                            case.values["band_fraction"])  # the bands, computed once
         scenario = args.out / "scenario.yaml"
         scenario.write_text(yaml.safe_dump(mapping, sort_keys=False))
-        overrides["guidance_node"].pop("pre_entry_bank_deg", None)
+        for planned in ("pre_entry_bank_deg", "range_aim_offset_km"):
+            overrides["guidance_node"].pop(planned, None)
     vehicle = Path(inputs.vehicle) if inputs.vehicle else None
     setup = prepare_mission(
         scenario,

@@ -52,11 +52,12 @@ class DesignOptions:
 
 
 def _reference_flight(scenario: Path, vehicle: Path | None, overrides: dict):
-    from reentry_sil.planning.pre_entry import plan_pre_entry_bank
+    from reentry_sil.planning.pre_entry import plan_pre_entry_bank, with_plan
     from reentry_sil.runs.direct_loop import FlightSetup, fly_closed_loop
 
     setup = FlightSetup.from_files(scenario, vehicle, overrides)
     plan = plan_pre_entry_bank(setup)
+    setup = with_plan(setup, plan)
     return setup, fly_closed_loop(setup, pre_entry_bank_rad=plan.bank_rad)
 
 

@@ -37,7 +37,7 @@ from reentry_common.earth import destination_point, initial_bearing_rad
 from reentry_sil.reports.report import closed_loop_terminal, describe_limits_exceeded
 from reentry_sil.runs.direct_loop import FlightSetup, fly_closed_loop
 
-from .pre_entry import plan_pre_entry_bank
+from .pre_entry import plan_pre_entry_bank, with_plan
 
 __all__ = ["GuidanceBand", "aimed_at", "guidance_band"]
 
@@ -89,10 +89,12 @@ class _Flown:
     meets_spec: bool  # as a target: the report's spec (errors, limits, the triggered Mach)
 
 
-def _fly(setup: FlightSetup, distance_km: float) -> _Flown:
-    """The guidance aimed ``distance_km`` away, planned and flown on the ground."""
+def _fly(setup: FlightSetup, distance_km: float, as_target: bool = True) -> _Flown:
+    """The guidance aimed ``distance_km`` away, planned and flown on the ground; ``as_target`` False (the band's
+    own edges, aimed where it cannot reach): planned without an aim offset."""
     aimed = aimed_at(setup.on_the_ground(), distance_km)
-    plan = plan_pre_entry_bank(aimed)
+    plan = plan_pre_entry_bank(aimed, aim=as_target)
+    aimed = with_plan(aimed, plan)
     result = fly_closed_loop(aimed, pre_entry_bank_rad=plan.bank_rad)
     terminal = closed_loop_terminal(aimed, result)
     over = describe_limits_exceeded(terminal["peaks"], setup.guidance_vehicle.limits)
@@ -123,10 +125,10 @@ def guidance_band(setup: FlightSetup, physical_min_km: float, physical_max_km: f
     """The selected guidance's band from this entry point (module docstring); the near flight aims at the
     physical band's near edge (``physical_min_km``: nothing flies shorter, and a point farther short would be
     overflown early, reversing the correction), and farther out while it exceeds a corridor limit."""
-    far = _fly(setup, _FAR_KM)
+    far = _fly(setup, _FAR_KM, as_target=False)
     step = 0.1 * ((physical_max_km if physical_max_km is not None else far.range_km) - physical_min_km)
     for i in range(_NEAR_TRIES):
-        near = _fly(setup, physical_min_km + i * step)
+        near = _fly(setup, physical_min_km + i * step, as_target=False)
         if not near.over:
             break
     near_stop = near.stop_reason + (f", over {' and '.join(near.over)}" if near.over else "")

@@ -20,6 +20,15 @@ remove. How a bank is then kept depends on the profile (``ProfileLaw.planned_by_
   taken only when the gentler pull-outs leave the vehicle too high to dive onto the profile of a near
   target. Each flown candidate costs one flight (~0.3 s) on top of its ~300 steps of pre-entry.
 
+**Aim offset** (both profiles, issue 13): the kept bank's closed-loop ground flight ends some range from the
+target's. Where that is more than ``plan_aim_tolerance_km`` (near a band's edge: the range prediction does not see
+the vehicle's lag behind a steep profile nor the drag its bank reversals cost once the profile rests on a limit),
+the flight is flown again with the longitudinal guidance aimed short of the target by an offset
+(``range_aim_offset_km``), found by a secant search on the flown range (``plan_aim_iterations`` flights at most).
+The offset whose flight meets the spec with the least range error is kept (the first flight's, 0, among them if it
+met the spec); none: 0. A flight within the tolerance flies no offset (every nominal flight: they end within
+1-2 km).
+
 A bank too small for the entry lets the vehicle climb back in pre-entry (a skip, "returns in
 ceiling", thesis L2288-L2303): such candidates are refused, whatever their range error,
 because guidance takes over from an uncontrollable, lofting state; so is a bank whose pre-entry ends
@@ -30,10 +39,15 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
+from guidance_node.parameters import GuidanceParameters
+from reentry_common.node_parameters import parameter_specs
 from reentry_sil.reports.report import closed_loop_terminal
 from reentry_sil.runs.direct_loop import FlightSetup, LoopState, fly_closed_loop, fly_pre_entry
 
-__all__ = ["SweepCandidate", "PreEntryPlan", "plan_pre_entry_bank"]
+__all__ = ["SweepCandidate", "PreEntryPlan", "plan_pre_entry_bank", "with_plan"]
+
+_SLOPE_MIN, _SLOPE_MAX = 0.3, 1.5  # the secant's d(range flown)/d(aim offset), kept within these
+_AIM_OFFSET_MAX_KM = parameter_specs(GuidanceParameters)["range_aim_offset_km"].maximum  # and minus it
 
 
 @dataclass(frozen=True)
@@ -44,23 +58,81 @@ class SweepCandidate:
     handover_time_s: float
     climbed: bool  # the flight-path angle turned positive during pre-entry (a skip)
     flown_miss_m: float = math.nan  # miss distance of its whole ground flight (nan: not flown)
+    flown_range_error_m: float = math.nan  # range flown less the target's, of that flight
+    flown_meets_spec: bool = False
+
+
+@dataclass(frozen=True)
+class AimTry:
+    offset_km: float
+    range_error_m: float  # range flown less the target's
+    meets_spec: bool
 
 
 @dataclass(frozen=True)
 class PreEntryPlan:
     bank_rad: float
     candidates: tuple[SweepCandidate, ...]
+    aim_offset_km: float = 0.0  # range_aim_offset_km of the flight
+    aim_tries: tuple[AimTry, ...] = ()  # the ground flights of the aim-offset search (none: within tolerance)
 
     @property
     def chosen(self) -> SweepCandidate:
         return next(c for c in self.candidates if c.bank_rad == self.bank_rad)
 
+    def parameters(self) -> dict[str, float]:
+        """The guidance parameters the plan sets (``guidance_node``)."""
+        return {"pre_entry_bank_deg": math.degrees(self.bank_rad), "range_aim_offset_km": self.aim_offset_km}
 
-def plan_pre_entry_bank(setup: FlightSetup) -> PreEntryPlan:
-    """Sweep the pre-entry bank and keep one by the profile's rule (module docstring).
 
-    Flown on the ground's view of the run (:meth:`FlightSetup.on_the_ground`)."""
-    setup = setup.on_the_ground()
+def with_plan(setup: FlightSetup, plan: PreEntryPlan) -> FlightSetup:
+    """The setup flying the plan's aim offset (its bank: ``fly_closed_loop(..., pre_entry_bank_rad=plan.bank_rad)``)."""
+    return setup.with_parameters(guidance=replace(setup.nodes.guidance, range_aim_offset_km=plan.aim_offset_km))
+
+
+def plan_pre_entry_bank(setup: FlightSetup, aim: bool = True) -> PreEntryPlan:
+    """Sweep the pre-entry bank and keep one by the profile's rule, then (``aim``) the aim offset (module
+    docstring). Flown on the ground's view of the run (:meth:`FlightSetup.on_the_ground`), with no aim offset."""
+    setup = setup.on_the_ground().with_parameters(guidance=replace(setup.nodes.guidance, range_aim_offset_km=0.0))
+    plan = _bank_plan(setup)
+    if not aim:
+        return plan
+    chosen = plan.chosen
+    if not math.isfinite(chosen.flown_range_error_m):
+        t = closed_loop_terminal(setup, fly_closed_loop(setup, pre_entry_bank_rad=plan.bank_rad))
+        chosen = replace(chosen, flown_range_error_m=1000.0 * t["errors"]["range_km"],
+                         flown_meets_spec=bool(t["meets_spec"]))
+    tries = _aim_search(setup, plan.bank_rad, chosen)
+    kept = [a for a in ((AimTry(0.0, chosen.flown_range_error_m, chosen.flown_meets_spec),) + tries) if a.meets_spec]
+    offset = min(kept, key=lambda a: abs(a.range_error_m)).offset_km if kept else 0.0
+    return replace(plan, aim_offset_km=offset, aim_tries=tries)
+
+
+def _aim_search(setup: FlightSetup, bank_rad: float, chosen: SweepCandidate) -> tuple[AimTry, ...]:
+    """The ground flights of the aim-offset search (module docstring): a secant on the range flown against the
+    offset from the kept bank's flight (offset 0), its slope kept within [``_SLOPE_MIN``, ``_SLOPE_MAX``]."""
+    g = setup.nodes.guidance
+    tolerance_m = 1000.0 * g.plan_aim_tolerance_km
+    offsets, errors = [0.0], [chosen.flown_range_error_m]
+    tries: list[AimTry] = []
+    slope = 1.0
+    while abs(errors[-1]) > tolerance_m and len(tries) < g.plan_aim_iterations:
+        offset_m = 1000.0 * offsets[-1] + errors[-1] / slope
+        offset_m = min(1000.0 * _AIM_OFFSET_MAX_KM, max(-1000.0 * _AIM_OFFSET_MAX_KM, offset_m))
+        if offset_m == 1000.0 * offsets[-1]:
+            break  # at the bound already: no flight farther along
+        aimed = setup.with_parameters(guidance=replace(g, range_aim_offset_km=offset_m / 1000.0))
+        t = closed_loop_terminal(aimed, fly_closed_loop(aimed, pre_entry_bank_rad=bank_rad))
+        tries.append(AimTry(offset_m / 1000.0, 1000.0 * t["errors"]["range_km"], bool(t["meets_spec"])))
+        offsets.append(offset_m / 1000.0)
+        errors.append(tries[-1].range_error_m)
+        moved = 1000.0 * (offsets[-1] - offsets[-2])
+        slope = min(_SLOPE_MAX, max(_SLOPE_MIN, (errors[-2] - errors[-1]) / moved)) if moved else 1.0
+    return tuple(tries)
+
+
+def _bank_plan(setup: FlightSetup) -> PreEntryPlan:
+    """The pre-entry bank by the profile's rule (module docstring)."""
     candidates, states = [], {}
     for bank in setup.nodes.guidance.pre_entry_sweep_rad():
         state = fly_pre_entry(setup, bank)
@@ -80,9 +152,19 @@ def plan_pre_entry_bank(setup: FlightSetup) -> PreEntryPlan:
     tie_m = setup.nodes.guidance.pre_entry_sweep_tie_km * 1000.0
     gentlest = min((c for c in valid if abs(c.range_error_m) <= abs(best.range_error_m) + tie_m),
                    key=lambda c: c.bank_rad)
-    if gentlest is not best and _ground_flight(setup, states[gentlest.bank_rad])["meets_spec"]:
-        best = gentlest
+    if gentlest is not best:
+        t = _ground_flight(setup, states[gentlest.bank_rad])
+        if t["meets_spec"]:
+            best = _flown(gentlest, t)
+            candidates = [best if c.bank_rad == best.bank_rad else c for c in candidates]
     return PreEntryPlan(best.bank_rad, tuple(candidates))
+
+
+def _flown(c: SweepCandidate, terminal: dict) -> SweepCandidate:
+    """The candidate with its whole ground flight's report terminal."""
+    e = terminal["errors"]
+    return replace(c, flown_miss_m=1000.0 * e["miss_distance_km"], flown_range_error_m=1000.0 * e["range_km"],
+                   flown_meets_spec=bool(terminal["meets_spec"]))
 
 
 def _gentlest_flown_to_spec(setup: FlightSetup, candidates: list[SweepCandidate], valid: list[SweepCandidate],
@@ -92,7 +174,7 @@ def _gentlest_flown_to_spec(setup: FlightSetup, candidates: list[SweepCandidate]
     kept = None
     for c in sorted(valid, key=lambda c: c.bank_rad):
         t = _ground_flight(setup, states[c.bank_rad])
-        flown[c.bank_rad] = replace(c, flown_miss_m=1000.0 * t["errors"]["miss_distance_km"])
+        flown[c.bank_rad] = _flown(c, t)
         if t["meets_spec"]:
             kept = c.bank_rad
             break

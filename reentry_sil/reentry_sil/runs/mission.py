@@ -106,7 +106,7 @@ def prepare_mission(
     if plan_pre_entry and "pre_entry_bank_deg" not in overrides.get(GUIDANCE, {}):
         plan = plan_pre_entry_bank(setup.flight)
         setup.plan = plan
-        fixed = {GUIDANCE: {"pre_entry_bank_deg": math.degrees(plan.bank_rad)}}
+        fixed = {GUIDANCE: {k: v for k, v in plan.parameters().items() if k not in overrides.get(GUIDANCE, {})}}
         setup.params = run_parameters(scenario_path, vehicle_path, overrides, fixed=fixed)
         setup.flight = setup.flight.with_parameters(guidance=node_parameter_set(setup.params).guidance)
     return setup
@@ -135,6 +135,7 @@ def _guidance_extra(setup: MissionSetup, trajectory) -> dict:
     reversals = trajectory.signals.get("reversals", {})
     extra = {
         "pre_entry_bank_deg": setup.params[GUIDANCE]["pre_entry_bank_deg"],
+        "range_aim_offset_km": setup.params[GUIDANCE]["range_aim_offset_km"],
         "reversals": int(reversals[max(reversals)]) if reversals else 0,
         "phase_start_times_s": starts,
         "initial_profile": status[0][2] if status else None,

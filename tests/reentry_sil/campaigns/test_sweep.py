@@ -97,7 +97,7 @@ def test_the_band_search_moves_the_near_aim_out_and_the_accepted_edges_in(repo, 
 
     aims = []
 
-    def fake(setup, km):
+    def fake(setup, km, as_target=True):
         aims.append(km)
         over = ["heat"] if km < 4200.0 else []
         return gb._Flown(min(km, 8000.0), "mach_trigger", over, 4350.0 <= km <= 7800.0)
@@ -123,7 +123,7 @@ def test_no_edge_flown_to_the_spec_leaves_the_accepted_band_empty_and_refuses_in
 
     aims = []
 
-    def fake(setup, km):
+    def fake(setup, km, as_target=True):
         aims.append(km)
         return gb._Flown(min(km, 8000.0), "mach_trigger", [], False)
 

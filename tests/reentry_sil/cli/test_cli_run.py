@@ -106,16 +106,17 @@ def test_target_outside_the_footprint_is_refused_before_flight(reentry_sil_exe, 
 
 
 def test_a_target_inside_the_physical_footprint_but_outside_the_accepted_band_is_refused(reentry_sil_exe, tmp_path):
-    """4650 km: inside the open-loop footprint (from ~4500 km) but short of the nearest target the guidance flies
-    to the spec (~4850 km): refused before flight, the one line naming both bands."""
+    """4560 km: inside the open-loop footprint (from ~4500 km) but short of the nearest target the guidance flies
+    to the spec (~4610 km, the guidance band's near flight + 50 km): refused before flight, the one line naming
+    both bands."""
     near = GOOD.replace("latitude_deg: 3.2721, longitude_deg: -123.1265",
-                        "latitude_deg: 0.556158, longitude_deg: -145.014063")
+                        "latitude_deg: 0.452518, longitude_deg: -145.815908")
     scenario = tmp_path / "near.yaml"
     scenario.write_text(near)
     res = _run(reentry_sil_exe, "run", "--scenario", scenario, "--out", tmp_path / "out", "--mode", "direct")
     assert res.returncode == 2
     (line,) = res.stderr.strip().splitlines()
-    assert "desired range is 4650.0 km" in line and "guidance band" in line and "physical footprint" in line
+    assert "desired range is 4560.0 km" in line and "guidance band" in line and "physical footprint" in line
 
 
 def test_footprint_command_writes_the_band(reentry_sil_exe, repo, tmp_path):
