@@ -155,3 +155,27 @@ def test_flight_software_does_not_import_the_plant_or_ros():
             "print(bad); sys.exit(1 if bad else 0)")
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert res.returncode == 0, res.stdout + res.stderr
+
+
+@pytest.mark.parametrize("profile", ["shuttle", "spline"])
+def test_the_aim_offset_moves_the_longitudinal_aim_and_nothing_else(model, profile):
+    """``range_aim_offset_km`` (the plan's): the longitudinal guidance solves its profile for the great-circle
+    range to go less the offset, so after the handover step the profile predicts that range (to the step's
+    tolerance, the closed form against the great circle), 30 km less than with no offset; the reported range to
+    go (the target's), the heading error and the bank sign are those of the flight without the offset."""
+    bearing = initial_bearing_rad(*EIP, TARGET.latitude_rad, TARGET.longitude_rad)
+    lat, lon = destination_point(*EIP, bearing, 2_000_000.0)
+    heading = math.degrees(initial_bearing_rad(lat, lon, TARGET.latitude_rad, TARGET.longitude_rad)) + 1.0
+    state = nav(7300.0, 78e3, 600.0, lat=lat, lon=lon, heading=heading)
+    outs = []
+    for offset_km in (0.0, 30.0):
+        g = EntryGuidance(GuidanceParameters(profile=profile, range_aim_offset_km=offset_km), model, TARGET)
+        g.update(nav(7434.85, 120e3, 1.0))
+        g.update(state)
+        outs.append(g.update(state))
+    plain, aimed = outs
+    to_go = great_circle_range_m(lat, lon, TARGET.latitude_rad, TARGET.longitude_rad)
+    assert plain.range_to_go_m == aimed.range_to_go_m == pytest.approx(to_go)
+    assert plain.predicted_range_m == pytest.approx(to_go, abs=500.0)
+    assert aimed.predicted_range_m == pytest.approx(to_go - 30_000.0, abs=500.0)
+    assert (aimed.heading_error_rad, aimed.bank_sign) == (plain.heading_error_rad, plain.bank_sign)

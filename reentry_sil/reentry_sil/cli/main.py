@@ -236,8 +236,12 @@ def _cmd_run(args) -> int:
     else:
         setup = _load(args)
         if setup.plan is not None:
-            print(f"pre-entry bank {setup.params['guidance_node']['pre_entry_bank_deg']:.1f} deg "
-                  f"(sweep of {len(setup.plan.candidates)} banks); flying {args.mode} ...", file=sys.stderr)
+            g, plan = setup.params['guidance_node'], setup.plan
+            offset = g['range_aim_offset_km']
+            aim = (f", aimed {abs(offset):.1f} km {'short' if offset >= 0.0 else 'beyond'} ({len(plan.aim_tries)} "
+                   f"more ground flights)" if plan.aim_tries else "")
+            print(f"pre-entry bank {g['pre_entry_bank_deg']:.1f} deg (sweep of {len(plan.candidates)} banks){aim}; "
+                  f"flying {args.mode} ...", file=sys.stderr)
         live = _foxglove_server(args)
         try:  # the plant logs the flight's progress (in processes mode the launcher echoes it)
             report = fly_mission(setup, args.out, args.mode, echo_plant_log=True,

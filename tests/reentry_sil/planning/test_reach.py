@@ -5,7 +5,7 @@ import math
 import pytest
 
 from reentry_sil.planning.guidance_band import aimed_at
-from reentry_sil.planning.pre_entry import plan_pre_entry_bank
+from reentry_sil.planning.pre_entry import plan_pre_entry_bank, with_plan
 from reentry_sil.planning.reach import reach
 from reentry_sil.reports.report import closed_loop_terminal
 from reentry_sil.runs.direct_loop import FlightSetup, fly_closed_loop
@@ -18,7 +18,9 @@ def ixv(repo):
 
 
 def _fly(setup: FlightSetup) -> dict:
+    """Planned and flown as `run` flies it: the plan's bank and aim offset."""
     plan = plan_pre_entry_bank(setup)
+    setup = with_plan(setup, plan)
     return closed_loop_terminal(setup, fly_closed_loop(setup, pre_entry_bank_rad=plan.bank_rad))
 
 

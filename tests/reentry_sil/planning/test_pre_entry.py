@@ -1,0 +1,84 @@
+"""planning.pre_entry: the aim offset of the pre-flight plan (issue 13). The search's logic against a stand-in flight
+with a known linear answer, and real ground flights: a near-edge target the guidance flies long without an offset
+is flown to the spec with it, and the nominal IXV flight needs none."""
+import math
+from dataclasses import replace
+
+import pytest
+
+import reentry_sil.planning.pre_entry as pre_entry
+from reentry_sil.planning.guidance_band import aimed_at
+from reentry_sil.reports.report import closed_loop_terminal
+from reentry_sil.runs.direct_loop import FlightSetup, fly_closed_loop
+
+
+def _stand_in(monkeypatch, range_error_km):
+    """Flights replaced by their range error as a function of the aim offset: ``range_error_km(offset_km)``."""
+    flown = []
+
+    def fly(setup, pre_entry_bank_rad=None):
+        flown.append(setup.nodes.guidance.range_aim_offset_km)
+        return setup.nodes.guidance.range_aim_offset_km
+
+    def terminal(setup, offset_km):
+        e = range_error_km(offset_km)
+        return {"errors": {"range_km": e, "miss_distance_km": abs(e)}, "meets_spec": abs(e) < 10.0}
+
+    monkeypatch.setattr(pre_entry, "fly_closed_loop", fly)
+    monkeypatch.setattr(pre_entry, "closed_loop_terminal", terminal)
+    return flown
+
+
+def test_the_aim_search_is_a_secant_on_the_range_flown(repo, monkeypatch):
+    """Range error 30 - 0.7 x offset km (a flight that gains 0.7 km of range for each km of aim, as near-edge
+    flights do, 0.6-1): the first try aims short by the error (30 km: 9 km long left), the second by the secant's
+    30 + 9 / 0.7 = 42.86 km, where the error is 0 and the search stops."""
+    flown = _stand_in(monkeypatch, lambda x: 30.0 - 0.7 * x)
+    setup = FlightSetup.from_files(repo / "scenarios" / "ixv_nominal.yaml")
+    chosen = pre_entry.SweepCandidate(0.5, 0.0, 7000.0, 300.0, False, 30_000.0, 30_000.0, False)
+    tries = pre_entry._aim_search(setup, 0.5, chosen)
+    assert flown == pytest.approx([30.0, 30.0 + 9.0 / 0.7])
+    assert [t.offset_km for t in tries] == pytest.approx([30.0, 42.857142857])
+    assert abs(tries[-1].range_error_m) < 1e-6 and tries[-1].meets_spec
+
+
+def test_the_aim_search_stops_at_its_iterations_and_at_the_offset_bound(repo, monkeypatch):
+    """A flight that does not answer its aim (a target beyond the band's edge: always 40 km long) is tried
+    ``plan_aim_iterations`` times, the secant's slope held at its least (0.3), and no offset beyond the
+    parameter's bound (200 km) is flown; a flight within the tolerance is not flown again."""
+    flown = _stand_in(monkeypatch, lambda x: 40.0)
+    setup = FlightSetup.from_files(repo / "scenarios" / "ixv_nominal.yaml")
+    chosen = pre_entry.SweepCandidate(0.5, 0.0, 7000.0, 300.0, False, 40_000.0, 40_000.0, False)
+    tries = pre_entry._aim_search(setup, 0.5, chosen)
+    assert flown == pytest.approx([40.0, 40.0 + 40.0 / 0.3, 200.0])
+    assert not any(t.meets_spec for t in tries)
+    near = replace(chosen, flown_range_error_m=4_000.0)
+    assert pre_entry._aim_search(setup, 0.5, near) == ()
+    lone = setup.with_parameters(guidance=replace(setup.nodes.guidance, plan_aim_iterations=0))
+    assert pre_entry._aim_search(lone, 0.5, chosen) == ()
+
+
+def test_a_near_edge_target_flown_long_is_flown_to_the_spec_with_its_aim_offset(repo):
+    """IXV, Shuttle-style profile, a target 4650 km away (150 km inside the physical near edge, 4496 km): the ground
+    flight without an offset ends more than 10 km long (out of the spec); the plan's offset, flown, ends within
+    the search's 5 km tolerance, to the spec."""
+    setup = aimed_at(FlightSetup.from_files(repo / "scenarios" / "ixv_nominal.yaml"), 4650.0)
+    plan = pre_entry.plan_pre_entry_bank(setup)
+    plain = closed_loop_terminal(setup, fly_closed_loop(setup, pre_entry_bank_rad=plan.bank_rad))
+    assert plain["errors"]["range_km"] > 10.0 and not plain["meets_spec"]
+    assert plan.aim_tries and 0.0 < plan.aim_offset_km < plain["errors"]["range_km"]
+    aimed = pre_entry.with_plan(setup, plan)
+    t = closed_loop_terminal(aimed, fly_closed_loop(aimed, pre_entry_bank_rad=plan.bank_rad))
+    assert t["meets_spec"] and abs(t["errors"]["range_km"]) <= setup.nodes.guidance.plan_aim_tolerance_km
+    assert plan.parameters() == {"pre_entry_bank_deg": math.degrees(plan.bank_rad),
+                                 "range_aim_offset_km": plan.aim_offset_km}
+
+
+@pytest.mark.parametrize("profile", ["shuttle", "spline"])
+def test_the_nominal_flight_needs_no_aim_offset(repo, profile):
+    """The IXV's own target: the ground flight ends within the 5 km tolerance, so no offset is searched and the
+    flight (and a Monte Carlo around it, planned once on it) is the one without the aim offset."""
+    setup = FlightSetup.from_files(repo / "scenarios" / "ixv_nominal.yaml", None,
+                                   {"guidance_node": {"profile": profile}})
+    plan = pre_entry.plan_pre_entry_bank(setup)
+    assert plan.aim_offset_km == 0.0 and plan.aim_tries == ()
