@@ -136,6 +136,24 @@ class GuidanceParameters(SplineProfileParameters):
         3, "ground flights of the pre-flight plan's aim-offset search (0: no offset) [-]", minimum=0,
         source="this project (issue 13): a secant search; the flown range's slope in the aim is 0.6-1",
     )
+    plan_corner_flight_path_angle_deg: float = describe(
+        0.07,
+        "the spline plan's corner flights: entry flight-path angle offset, shallower (long corner) and steeper "
+        "(short corner); the pre-entry bank kept is the smallest whose own and corner ground flights meet the spec "
+        "(all plan_corner_* 0: no corner flights) [deg]",
+        minimum=0.0,
+        maximum=1.0,
+        source="this project (issue 13): about 2 sigma of the Monte Carlo's 0.1 deg (3 sigma); the gentlest bank "
+        "flown to the spec left a 5500 km target's dispersed flights 42 of 100 in spec, lofted high",
+    )
+    plan_corner_speed_mps: float = describe(
+        10.0, "the corner flights' entry speed offset, faster (long) and slower (short) [m/s]", minimum=0.0,
+        maximum=100.0, source="this project (issue 13): about 2 sigma of the Monte Carlo's 15 m/s (3 sigma)",
+    )
+    plan_corner_lift_coefficient_scale: float = describe(
+        0.07, "the corner flights' plant lift coefficient, 1 + this (long) and 1 - this (short) [-]", minimum=0.0,
+        maximum=0.5, source="this project (issue 13): about 2 sigma of the Monte Carlo's 10 % (3 sigma)",
+    )
     pre_entry_bank_deg: float = describe(
         40.0,
         "bank magnitude held in pre-entry when no pre-flight plan gives one [deg]",

@@ -93,7 +93,7 @@ def _fly(setup: FlightSetup, distance_km: float, as_target: bool = True) -> _Flo
     """The guidance aimed ``distance_km`` away, planned and flown on the ground; ``as_target`` False (the band's
     own edges, aimed where it cannot reach): planned without an aim offset."""
     aimed = aimed_at(setup.on_the_ground(), distance_km)
-    plan = plan_pre_entry_bank(aimed, aim=as_target)
+    plan = plan_pre_entry_bank(aimed, aim=as_target, robust=False)
     aimed = with_plan(aimed, plan)
     result = fly_closed_loop(aimed, pre_entry_bank_rad=plan.bank_rad)
     terminal = closed_loop_terminal(aimed, result)

@@ -20,6 +20,18 @@ remove. How a bank is then kept depends on the profile (``ProfileLaw.planned_by_
   taken only when the gentler pull-outs leave the vehicle too high to dive onto the profile of a near
   target. Each flown candidate costs one flight (~0.3 s) on top of its ~300 steps of pre-entry.
 
+**Corner flights** (both profiles, issue 13; ``run``, Monte Carlo and sweep cases, not the band search): a bank whose
+ground flight meets the spec can still leave no margin for what the ground does not know. The gentlest such bank,
+16 deg for a 5500 km target from the IXV's entry point, pulls out so high that a vehicle entering 0.04 deg shallower
+cannot dive onto the profile at 90 deg of bank and ends 100-330 km long: 42 of 100 dispersed flights met the spec.
+So every bank whose ground flight meets the spec is flown again at two corners (``corner_setups``: entry
+flight-path angle, speed and plant lift coefficient all toward a long flight, and all toward a short one, about
+2 sigma each of the Monte Carlo's dispersions), and the bank whose worse corner misses least is kept (the smallest
+within ``_CORNER_TIE_KM`` of it: the IXV's own target keeps 16 deg, every corner within 2 km). None meets the
+spec: the profile's rule. The same 5500 km target then flies 70 deg: 80 of 100. The band search keeps the
+cheaper rules (so an accepted target always has a plan whose ground flight met the spec: a corner plan flies
+such a bank too). Cost: two flights per bank flown to the spec (IXV: 6 s -> 17 s).
+
 **Aim offset** (both profiles, issue 13): the kept bank's closed-loop ground flight ends some range from the
 target's. Where that is more than ``plan_aim_tolerance_km`` (near a band's edge: the range prediction does not see
 the vehicle's lag behind a steep profile nor the drag its bank reversals cost once the profile rests on a limit),
@@ -47,6 +59,7 @@ from reentry_sil.runs.direct_loop import FlightSetup, LoopState, fly_closed_loop
 __all__ = ["SweepCandidate", "PreEntryPlan", "plan_pre_entry_bank", "with_plan"]
 
 _SLOPE_MIN, _SLOPE_MAX = 0.3, 1.5  # the secant's d(range flown)/d(aim offset), kept within these
+_CORNER_TIE_KM = 2.0  # banks whose worse corner misses within this of the least are ties: the smallest is kept
 _AIM_OFFSET_MAX_KM = parameter_specs(GuidanceParameters)["range_aim_offset_km"].maximum  # and minus it
 
 
@@ -60,6 +73,7 @@ class SweepCandidate:
     flown_miss_m: float = math.nan  # miss distance of its whole ground flight (nan: not flown)
     flown_range_error_m: float = math.nan  # range flown less the target's, of that flight
     flown_meets_spec: bool = False
+    corner_miss_m: float = math.nan  # the worse miss distance of its two corner flights (nan: not flown)
 
 
 @dataclass(frozen=True)
@@ -90,11 +104,12 @@ def with_plan(setup: FlightSetup, plan: PreEntryPlan) -> FlightSetup:
     return setup.with_parameters(guidance=replace(setup.nodes.guidance, range_aim_offset_km=plan.aim_offset_km))
 
 
-def plan_pre_entry_bank(setup: FlightSetup, aim: bool = True) -> PreEntryPlan:
-    """Sweep the pre-entry bank and keep one by the profile's rule, then (``aim``) the aim offset (module
-    docstring). Flown on the ground's view of the run (:meth:`FlightSetup.on_the_ground`), with no aim offset."""
+def plan_pre_entry_bank(setup: FlightSetup, aim: bool = True, robust: bool = True) -> PreEntryPlan:
+    """Sweep the pre-entry bank and keep one by the profile's rule (``robust``: with its corner flights), then
+    (``aim``) the aim offset (module docstring). Flown on the ground's view of the run
+    (:meth:`FlightSetup.on_the_ground`), with no aim offset."""
     setup = setup.on_the_ground().with_parameters(guidance=replace(setup.nodes.guidance, range_aim_offset_km=0.0))
-    plan = _bank_plan(setup)
+    plan = _bank_plan(setup, robust)
     if not aim:
         return plan
     chosen = plan.chosen
@@ -131,7 +146,7 @@ def _aim_search(setup: FlightSetup, bank_rad: float, chosen: SweepCandidate) -> 
     return tuple(tries)
 
 
-def _bank_plan(setup: FlightSetup) -> PreEntryPlan:
+def _bank_plan(setup: FlightSetup, robust: bool) -> PreEntryPlan:
     """The pre-entry bank by the profile's rule (module docstring)."""
     candidates, states = [], {}
     for bank in setup.nodes.guidance.pre_entry_sweep_rad():
@@ -146,8 +161,8 @@ def _bank_plan(setup: FlightSetup) -> PreEntryPlan:
     valid = [c for c in candidates if math.isfinite(c.range_error_m) and not c.climbed]
     if not valid:
         raise RuntimeError("no pre-entry bank of the sweep reaches the end of pre-entry without climbing")
-    if states[valid[0].bank_rad].guidance.law.planned_by_closed_loop_flights:
-        return _gentlest_flown_to_spec(setup, candidates, valid, states)
+    if states[valid[0].bank_rad].guidance.law.planned_by_closed_loop_flights or (robust and corner_setups(setup)):
+        return _gentlest_flown_to_spec(setup, candidates, valid, states, robust)
     best = min(valid, key=lambda c: abs(c.range_error_m))
     tie_m = setup.nodes.guidance.pre_entry_sweep_tie_km * 1000.0
     gentlest = min((c for c in valid if abs(c.range_error_m) <= abs(best.range_error_m) + tie_m),
@@ -167,19 +182,44 @@ def _flown(c: SweepCandidate, terminal: dict) -> SweepCandidate:
                    flown_meets_spec=bool(terminal["meets_spec"]))
 
 
+def corner_setups(setup: FlightSetup) -> tuple[FlightSetup, ...]:
+    """The plan's two corner flights of a ground setup (module docstring): the long corner (shallower and faster
+    entry, more lift than the guidance knows) and the short one (the opposite), by ``plan_corner_*``; none when
+    those are all 0."""
+    g, plant = setup.nodes.guidance, setup.nodes.plant
+    d = (g.plan_corner_flight_path_angle_deg, g.plan_corner_speed_mps, g.plan_corner_lift_coefficient_scale)
+    if not any(d):
+        return ()
+    return tuple(setup.with_parameters(plant=replace(
+        plant, entry_flight_path_angle_offset_deg=s * d[0], entry_speed_offset_mps=s * d[1],
+        lift_coefficient_scale=1.0 + s * d[2])) for s in (1.0, -1.0))
+
+
 def _gentlest_flown_to_spec(setup: FlightSetup, candidates: list[SweepCandidate], valid: list[SweepCandidate],
-                            states: dict[float, LoopState]) -> PreEntryPlan:
-    """The smallest valid bank whose closed-loop ground flight meets the spec (none: the least miss)."""
+                            states: dict[float, LoopState], robust: bool) -> PreEntryPlan:
+    """``robust`` False: the smallest valid bank whose closed-loop ground flight meets the spec (none: the least
+    miss). ``robust``: of the banks whose ground flight meets the spec, the one whose worse corner flight misses
+    least, the smallest within ``_CORNER_TIE_KM`` of it (module docstring); none meets the spec: the least miss."""
+    corners = corner_setups(setup) if robust else ()
     flown: dict[float, SweepCandidate] = {}
-    kept = None
     for c in sorted(valid, key=lambda c: c.bank_rad):
         t = _ground_flight(setup, states[c.bank_rad])
         flown[c.bank_rad] = _flown(c, t)
-        if t["meets_spec"]:
-            kept = c.bank_rad
+        if not t["meets_spec"]:
+            continue
+        if not corners:
             break
-    if kept is None:
+        misses = [closed_loop_terminal(k, fly_closed_loop(k, pre_entry_bank_rad=c.bank_rad))["errors"]
+                  ["miss_distance_km"] for k in corners]
+        flown[c.bank_rad] = replace(flown[c.bank_rad], corner_miss_m=1000.0 * max(misses))
+    met = [c for c in flown.values() if c.flown_meets_spec]
+    if not met:
         kept = min(flown.values(), key=lambda c: c.flown_miss_m).bank_rad
+    elif not corners:
+        kept = met[0].bank_rad
+    else:
+        least = min(c.corner_miss_m for c in met)
+        kept = min(c.bank_rad for c in met if c.corner_miss_m <= least + 1000.0 * _CORNER_TIE_KM)
     return PreEntryPlan(kept, tuple(flown.get(c.bank_rad, c) for c in candidates))
 
 

@@ -59,11 +59,11 @@ def test_the_aim_search_stops_at_its_iterations_and_at_the_offset_bound(repo, mo
 
 
 def test_a_near_edge_target_flown_long_is_flown_to_the_spec_with_its_aim_offset(repo):
-    """IXV, Shuttle-style profile, a target 4650 km away (150 km inside the physical near edge, 4496 km): the ground
-    flight without an offset ends more than 10 km long (out of the spec); the plan's offset, flown, ends within
-    the search's 5 km tolerance, to the spec."""
+    """IXV, Shuttle-style profile, a target 4650 km away (150 km inside the physical near edge, 4496 km), planned as
+    the band search plans it (no corner flights): the ground flight without an offset ends more than 10 km long (out
+    of the spec); the plan's offset, flown, ends within the search's 5 km tolerance, to the spec."""
     setup = aimed_at(FlightSetup.from_files(repo / "scenarios" / "ixv_nominal.yaml"), 4650.0)
-    plan = pre_entry.plan_pre_entry_bank(setup)
+    plan = pre_entry.plan_pre_entry_bank(setup, robust=False)
     plain = closed_loop_terminal(setup, fly_closed_loop(setup, pre_entry_bank_rad=plan.bank_rad))
     assert plain["errors"]["range_km"] > 10.0 and not plain["meets_spec"]
     assert plan.aim_tries and 0.0 < plan.aim_offset_km < plain["errors"]["range_km"]
@@ -77,8 +77,29 @@ def test_a_near_edge_target_flown_long_is_flown_to_the_spec_with_its_aim_offset(
 @pytest.mark.parametrize("profile", ["shuttle", "spline"])
 def test_the_nominal_flight_needs_no_aim_offset(repo, profile):
     """The IXV's own target: the ground flight ends within the 5 km tolerance, so no offset is searched and the
-    flight (and a Monte Carlo around it, planned once on it) is the one without the aim offset."""
+    flight (and a Monte Carlo around it, planned once on it) is the one without the aim offset; its corner flights
+    miss within 2 km at every bank, so the robust rule keeps the gentlest, 16 deg, as the cheaper rules do."""
     setup = FlightSetup.from_files(repo / "scenarios" / "ixv_nominal.yaml", None,
                                    {"guidance_node": {"profile": profile}})
     plan = pre_entry.plan_pre_entry_bank(setup)
     assert plan.aim_offset_km == 0.0 and plan.aim_tries == ()
+    assert math.degrees(plan.bank_rad) == pytest.approx(16.0)
+    assert plan.bank_rad == pre_entry.plan_pre_entry_bank(setup, robust=False).bank_rad
+
+
+def test_the_corner_flights_keep_the_bank_that_stays_in_reach_of_a_lofted_vehicle(repo):
+    """Spline profile, a 5500 km target from the IXV's entry point: the gentlest bank flown to the spec (16 deg) pulls
+    out so high that the long corner (0.07 deg shallower, 10 m/s faster, 7 % more lift: about 2 sigma each) ends
+    hundreds of km long; the robust plan keeps the steepest bank, whose corners both end within the 10 km spec
+    (measured 1.7 km). Its long corner, flown here again, is independent of the plan's bookkeeping."""
+    setup = aimed_at(FlightSetup.from_files(repo / "scenarios" / "ixv_nominal.yaml", None,
+                                            {"guidance_node": {"profile": "spline"}}), 5500.0)
+    gentle = pre_entry.plan_pre_entry_bank(setup, robust=False)
+    robust = pre_entry.plan_pre_entry_bank(setup)
+    assert math.degrees(gentle.bank_rad) == pytest.approx(16.0) and math.degrees(robust.bank_rad) > 60.0
+    long_corner, short_corner = pre_entry.corner_setups(setup.on_the_ground())
+    assert long_corner.nodes.plant.lift_coefficient_scale == pytest.approx(1.07)
+    assert short_corner.nodes.plant.entry_flight_path_angle_offset_deg == pytest.approx(-0.07)
+    for plan, worse in ((gentle, lambda km: km > 100.0), (robust, lambda km: km < 10.0)):
+        t = closed_loop_terminal(long_corner, fly_closed_loop(long_corner, pre_entry_bank_rad=plan.bank_rad))
+        assert worse(t["errors"]["miss_distance_km"]), math.degrees(plan.bank_rad)
