@@ -240,8 +240,12 @@ def _cmd_run(args) -> int:
             offset = g['range_aim_offset_km']
             aim = (f", aimed {abs(offset):.1f} km {'short' if offset >= 0.0 else 'beyond'} ({len(plan.aim_tries)} "
                    f"more ground flights)" if plan.aim_tries else "")
-            print(f"pre-entry bank {g['pre_entry_bank_deg']:.1f} deg (sweep of {len(plan.candidates)} banks){aim}; "
-                  f"flying {args.mode} ...", file=sys.stderr)
+            corner = plan.chosen.corner_miss_m / 1000.0
+            corner_text = (f"; its corner flights (about 2 sigma of entry state and lift) miss by up to {corner:.1f} km"
+                           + (": dispersed flights may miss this target" if corner >= 10.0 else "")
+                           if math.isfinite(corner) else "")
+            print(f"pre-entry bank {g['pre_entry_bank_deg']:.1f} deg (sweep of {len(plan.candidates)} banks){aim}"
+                  f"{corner_text}; flying {args.mode} ...", file=sys.stderr)
         live = _foxglove_server(args)
         try:  # the plant logs the flight's progress (in processes mode the launcher echoes it)
             report = fly_mission(setup, args.out, args.mode, echo_plant_log=True,

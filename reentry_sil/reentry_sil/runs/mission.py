@@ -147,9 +147,13 @@ def _guidance_extra(setup: MissionSetup, trajectory) -> dict:
                 "bank_deg": math.degrees(c.bank_rad),
                 "range_error_km": c.range_error_m / 1000.0 if math.isfinite(c.range_error_m) else None,
                 "climbed": c.climbed,
+                "flown_miss_km": c.flown_miss_m / 1000.0 if math.isfinite(c.flown_miss_m) else None,
+                "corner_miss_km": c.corner_miss_m / 1000.0 if math.isfinite(c.corner_miss_m) else None,
             }
             for c in setup.plan.candidates
         ]
+        extra["aim_tries"] = [{"offset_km": a.offset_km, "range_error_km": a.range_error_m / 1000.0,
+                               "meets_spec": a.meets_spec} for a in setup.plan.aim_tries]
     return extra
 
 

@@ -89,6 +89,12 @@ def test_closed_loop_run_reports_errors_peaks_limits_and_the_table(reentry_sil_e
     assert report["footprint"]["min_range_km"] < t["target"]["range_km"] < report["footprint"]["max_range_km"]
     for word in ("Nominal", "Actual", "Guidance error", "Velocity", "Altitude", "Range", "Miss distance"):
         assert word in res.stdout
+    assert "pre-entry bank 16.0 deg" in res.stderr and "corner flights" in res.stderr  # the plan's line
+    assert "may miss" not in res.stderr and "aimed" not in res.stderr  # mid-band: robust, no aim offset
+    sweep = report["guidance"]["pre_entry_sweep"]
+    kept = next(c for c in sweep if c["bank_deg"] == pytest.approx(16.0))
+    assert kept["corner_miss_km"] < 10.0 and report["guidance"]["aim_tries"] == []
+    assert report["guidance"]["range_aim_offset_km"] == 0.0
 
 
 def test_target_outside_the_footprint_is_refused_before_flight(reentry_sil_exe, tmp_path):
