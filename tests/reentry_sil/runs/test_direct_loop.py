@@ -124,7 +124,7 @@ def test_spline_pre_entry_sweep_keeps_the_smallest_bank_whose_ground_flight_meet
 
     setup = FlightSetup.from_files(repo / "scenarios" / "ixv_short_range.yaml",
                                    overrides={"guidance_node": {"profile": "spline"}})
-    plan = plan_pre_entry_bank(setup)
+    plan = plan_pre_entry_bank(setup, robust=False)  # the profile's rule (the band search's), no corner flights
     ground = setup.on_the_ground()
     valid = [c for c in plan.candidates if math.isfinite(c.range_error_m) and not c.climbed]
     for c in valid:

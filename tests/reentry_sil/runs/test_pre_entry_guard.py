@@ -1,7 +1,8 @@
 """The pre-entry climb guard (guidance_node.entry_guidance.pre_entry_over): a plant with a 3 % denser upper
 atmosphere than the guidance's US76 pulls the IXV out above the altitude where the onboard q reaches 478.8 Pa.
 Without the guard the constant bank is held through the climb: pre-entry lasts ~880 s (a skip) and the flight
-ends hundreds of km long; with it the drag loop takes over at the pull-out and the flight meets the spec."""
+ends hundreds of km long; with it the drag loop takes over at the pull-out and the flight meets the spec. Both fly
+the IXV plan's 16 deg (without the guard the plan's corner flights skip too, and it would keep a steeper bank)."""
 from reentry_sil.reports.report import build_report
 from reentry_sil.runs.direct_loop import fly_closed_loop
 from reentry_sil.runs.mission import prepare_mission
@@ -11,7 +12,7 @@ DENSER = {"reentry_sim_node": {"density_perturbation_altitudes_m": [0.0], "densi
 
 
 def _fly(repo, guidance: dict):
-    overrides = {**DENSER, "guidance_node": guidance}
+    overrides = {**DENSER, "guidance_node": {"pre_entry_bank_deg": 16.0, **guidance}}  # the IXV plan's bank
     setup = prepare_mission(repo / "scenarios" / "ixv_nominal.yaml", None, overrides, check_footprint=False)
     r = fly_closed_loop(setup.flight)
     handover = next(p.time_s for p, g in zip(r.points, r.guidance) if g.hold_bank_rad != g.hold_bank_rad)
