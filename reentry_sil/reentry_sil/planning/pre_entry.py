@@ -162,7 +162,7 @@ def _bank_plan(setup: FlightSetup, robust: bool) -> PreEntryPlan:
     if not valid:
         raise RuntimeError("no pre-entry bank of the sweep reaches the end of pre-entry without climbing")
     if states[valid[0].bank_rad].guidance.law.planned_by_closed_loop_flights or (robust and corner_setups(setup)):
-        return _gentlest_flown_to_spec(setup, candidates, valid, states, robust)
+        return _kept_by_ground_flights(setup, candidates, valid, states, robust)
     best = min(valid, key=lambda c: abs(c.range_error_m))
     tie_m = setup.nodes.guidance.pre_entry_sweep_tie_km * 1000.0
     gentlest = min((c for c in valid if abs(c.range_error_m) <= abs(best.range_error_m) + tie_m),
@@ -195,7 +195,7 @@ def corner_setups(setup: FlightSetup) -> tuple[FlightSetup, ...]:
         lift_coefficient_scale=1.0 + s * d[2])) for s in (1.0, -1.0))
 
 
-def _gentlest_flown_to_spec(setup: FlightSetup, candidates: list[SweepCandidate], valid: list[SweepCandidate],
+def _kept_by_ground_flights(setup: FlightSetup, candidates: list[SweepCandidate], valid: list[SweepCandidate],
                             states: dict[float, LoopState], robust: bool) -> PreEntryPlan:
     """``robust`` False: the smallest valid bank whose closed-loop ground flight meets the spec (none: the least
     miss). ``robust``: of the banks whose ground flight meets the spec, the one whose worse corner flight misses
