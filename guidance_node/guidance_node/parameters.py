@@ -138,9 +138,9 @@ class GuidanceParameters(SplineProfileParameters):
     )
     plan_corner_flight_path_angle_deg: float = describe(
         0.07,
-        "the spline plan's corner flights: entry flight-path angle offset, shallower (long corner) and steeper "
-        "(short corner); the pre-entry bank kept is the smallest whose own and corner ground flights meet the spec "
-        "(all plan_corner_* 0: no corner flights) [deg]",
+        "the plan's corner flights: entry flight-path angle offset, shallower (long corner) and steeper (short "
+        "corner); of the pre-entry banks whose ground flight meets the spec, the one whose worse corner misses least "
+        "is kept (all plan_corner_* 0: no corner flights) [deg]",
         minimum=0.0,
         maximum=1.0,
         source="this project (issue 13): about 2 sigma of the Monte Carlo's 0.1 deg (3 sigma); the gentlest bank "

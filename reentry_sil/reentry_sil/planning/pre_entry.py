@@ -127,22 +127,19 @@ def _aim_search(setup: FlightSetup, bank_rad: float, chosen: SweepCandidate) -> 
     """The ground flights of the aim-offset search (module docstring): a secant on the range flown against the
     offset from the kept bank's flight (offset 0), its slope kept within [``_SLOPE_MIN``, ``_SLOPE_MAX``]."""
     g = setup.nodes.guidance
-    tolerance_m = 1000.0 * g.plan_aim_tolerance_km
-    offsets, errors = [0.0], [chosen.flown_range_error_m]
+    tolerance_m, bound_m = 1000.0 * g.plan_aim_tolerance_km, 1000.0 * _AIM_OFFSET_MAX_KM
+    offset_m, error_m = 0.0, chosen.flown_range_error_m
     tries: list[AimTry] = []
     slope = 1.0
-    while abs(errors[-1]) > tolerance_m and len(tries) < g.plan_aim_iterations:
-        offset_m = 1000.0 * offsets[-1] + errors[-1] / slope
-        offset_m = min(1000.0 * _AIM_OFFSET_MAX_KM, max(-1000.0 * _AIM_OFFSET_MAX_KM, offset_m))
-        if offset_m == 1000.0 * offsets[-1]:
+    while abs(error_m) > tolerance_m and len(tries) < g.plan_aim_iterations:
+        new_m = min(bound_m, max(-bound_m, offset_m + error_m / slope))
+        if new_m == offset_m:
             break  # at the bound already: no flight farther along
-        aimed = setup.with_parameters(guidance=replace(g, range_aim_offset_km=offset_m / 1000.0))
+        aimed = setup.with_parameters(guidance=replace(g, range_aim_offset_km=new_m / 1000.0))
         t = closed_loop_terminal(aimed, fly_closed_loop(aimed, pre_entry_bank_rad=bank_rad))
-        tries.append(AimTry(offset_m / 1000.0, 1000.0 * t["errors"]["range_km"], bool(t["meets_spec"])))
-        offsets.append(offset_m / 1000.0)
-        errors.append(tries[-1].range_error_m)
-        moved = 1000.0 * (offsets[-1] - offsets[-2])
-        slope = min(_SLOPE_MAX, max(_SLOPE_MIN, (errors[-2] - errors[-1]) / moved)) if moved else 1.0
+        tries.append(AimTry(new_m / 1000.0, 1000.0 * t["errors"]["range_km"], bool(t["meets_spec"])))
+        slope = min(_SLOPE_MAX, max(_SLOPE_MIN, (error_m - tries[-1].range_error_m) / (new_m - offset_m)))
+        offset_m, error_m = new_m, tries[-1].range_error_m
     return tuple(tries)
 
 
