@@ -37,7 +37,7 @@ from reentry_common.earth import destination_point, initial_bearing_rad
 from reentry_sil.reports.report import closed_loop_terminal, describe_limits_exceeded
 from reentry_sil.runs.direct_loop import FlightSetup, fly_closed_loop
 
-from .pre_entry import plan_pre_entry_bank, with_plan
+from .pre_entry import GroundFlight, plan_pre_entry_bank, with_plan
 
 __all__ = ["GuidanceBand", "aimed_at", "guidance_band"]
 
@@ -94,11 +94,14 @@ def _fly(setup: FlightSetup, distance_km: float, as_target: bool = True) -> _Flo
     own edges, aimed where it cannot reach): planned without an aim offset."""
     aimed = aimed_at(setup.on_the_ground(), distance_km)
     plan = plan_pre_entry_bank(aimed, aim=as_target, robust=False)
-    aimed = with_plan(aimed, plan)
-    result = fly_closed_loop(aimed, pre_entry_bank_rad=plan.bank_rad)
-    terminal = closed_loop_terminal(aimed, result)
+    flight = plan.flight  # the plan's own flight of its bank and offset, when it flew one
+    if flight is None:
+        aimed = with_plan(aimed, plan)
+        result = fly_closed_loop(aimed, pre_entry_bank_rad=plan.bank_rad)
+        flight = GroundFlight(closed_loop_terminal(aimed, result), result.stop_reason)
+    terminal = flight.terminal
     over = describe_limits_exceeded(terminal["peaks"], setup.guidance_vehicle.limits)
-    return _Flown(terminal["range_flown_km"], result.stop_reason, over, bool(terminal["meets_spec"]))
+    return _Flown(terminal["range_flown_km"], flight.stop_reason, over, flight.meets_spec)
 
 
 def _accepted_edge(setup: FlightSetup, start_km: float, inward_km: float, limit_km: float) -> float:

@@ -41,6 +41,9 @@ The offset whose flight meets the spec with the least range error is kept (the f
 met the spec); none: 0. A flight within the tolerance flies no offset (every nominal flight: they end within
 1-2 km).
 
+The plan carries the ground flight it kept (:attr:`PreEntryPlan.flight`, the kept bank at the kept offset), so a
+caller that wants that flight's outcome (the band search) does not fly it again.
+
 A bank too small for the entry lets the vehicle climb back in pre-entry (a skip, "returns in
 ceiling", thesis L2288-L2303): such candidates are refused, whatever their range error,
 because guidance takes over from an uncontrollable, lofting state; so is a bank whose pre-entry ends
@@ -49,18 +52,41 @@ on the climb rule before the pre-entry dynamic pressure (:func:`_pulled_out`).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 from guidance_node.parameters import GuidanceParameters
 from reentry_common.node_parameters import parameter_specs
 from reentry_sil.reports.report import closed_loop_terminal
 from reentry_sil.runs.direct_loop import FlightSetup, LoopState, fly_closed_loop, fly_pre_entry
 
-__all__ = ["SweepCandidate", "PreEntryPlan", "plan_pre_entry_bank", "with_plan"]
+__all__ = ["GroundFlight", "SweepCandidate", "PreEntryPlan", "plan_pre_entry_bank", "with_plan"]
 
 _SLOPE_MIN, _SLOPE_MAX = 0.3, 1.5  # the secant's d(range flown)/d(aim offset), kept within these
 _CORNER_TIE_KM = 2.0  # banks whose worse corner misses within this of the least are ties: the smallest is kept
 _AIM_OFFSET_MAX_KM = parameter_specs(GuidanceParameters)["range_aim_offset_km"].maximum  # and minus it
+
+
+@dataclass(frozen=True)
+class GroundFlight:
+    """A whole closed-loop flight on the ground: its report terminal and why it stopped."""
+
+    terminal: dict
+    stop_reason: str
+
+    @property
+    def meets_spec(self) -> bool:
+        return bool(self.terminal["meets_spec"])
+
+    @property
+    def range_error_m(self) -> float:
+        return 1000.0 * self.terminal["errors"]["range_km"]
+
+
+def _fly(setup: FlightSetup, bank_rad: float | None = None, start: LoopState | None = None) -> GroundFlight:
+    """The whole ground flight at ``bank_rad`` from the start, or on from a pre-entry ``start`` (consumed: flown on
+    in place)."""
+    r = fly_closed_loop(setup, pre_entry_bank_rad=bank_rad, start=start)
+    return GroundFlight(closed_loop_terminal(setup, r), r.stop_reason)
 
 
 @dataclass(frozen=True)
@@ -81,6 +107,7 @@ class AimTry:
     offset_km: float
     range_error_m: float  # range flown less the target's
     meets_spec: bool
+    flight: GroundFlight | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -89,6 +116,8 @@ class PreEntryPlan:
     candidates: tuple[SweepCandidate, ...]
     aim_offset_km: float = 0.0  # range_aim_offset_km of the flight
     aim_tries: tuple[AimTry, ...] = ()  # the ground flights of the aim-offset search (none: within tolerance)
+    # The ground flight of the kept bank at the kept offset (None: ``aim`` False and the rule did not fly it).
+    flight: GroundFlight | None = field(default=None, compare=False, repr=False)
 
     @property
     def chosen(self) -> SweepCandidate:
@@ -109,18 +138,18 @@ def plan_pre_entry_bank(setup: FlightSetup, aim: bool = True, robust: bool = Tru
     (``aim``) the aim offset (module docstring). Flown on the ground's view of the run
     (:meth:`FlightSetup.on_the_ground`), with no aim offset."""
     setup = setup.on_the_ground().with_parameters(guidance=replace(setup.nodes.guidance, range_aim_offset_km=0.0))
-    plan = _bank_plan(setup, robust)
+    plan, unflown = _bank_plan(setup, robust)
     if not aim:
         return plan
-    chosen = plan.chosen
-    if not math.isfinite(chosen.flown_range_error_m):
-        t = closed_loop_terminal(setup, fly_closed_loop(setup, pre_entry_bank_rad=plan.bank_rad))
-        chosen = replace(chosen, flown_range_error_m=1000.0 * t["errors"]["range_km"],
-                         flown_meets_spec=bool(t["meets_spec"]))
+    chosen, flight = plan.chosen, plan.flight
+    if flight is None:  # the Shuttle-style rule's least-error bank: flown on from its pre-entry
+        flight = _fly(setup, start=unflown)
+        chosen = replace(chosen, flown_range_error_m=flight.range_error_m, flown_meets_spec=flight.meets_spec)
     tries = _aim_search(setup, plan.bank_rad, chosen)
-    kept = [a for a in ((AimTry(0.0, chosen.flown_range_error_m, chosen.flown_meets_spec),) + tries) if a.meets_spec]
-    offset = min(kept, key=lambda a: abs(a.range_error_m)).offset_km if kept else 0.0
-    return replace(plan, aim_offset_km=offset, aim_tries=tries)
+    first = AimTry(0.0, chosen.flown_range_error_m, chosen.flown_meets_spec, flight)
+    kept = [a for a in (first,) + tries if a.meets_spec]
+    best = min(kept, key=lambda a: abs(a.range_error_m)) if kept else first
+    return replace(plan, aim_offset_km=best.offset_km, aim_tries=tries, flight=best.flight)
 
 
 def _aim_search(setup: FlightSetup, bank_rad: float, chosen: SweepCandidate) -> tuple[AimTry, ...]:
@@ -136,15 +165,16 @@ def _aim_search(setup: FlightSetup, bank_rad: float, chosen: SweepCandidate) -> 
         if new_m == offset_m:
             break  # at the bound already: no flight farther along
         aimed = setup.with_parameters(guidance=replace(g, range_aim_offset_km=new_m / 1000.0))
-        t = closed_loop_terminal(aimed, fly_closed_loop(aimed, pre_entry_bank_rad=bank_rad))
-        tries.append(AimTry(new_m / 1000.0, 1000.0 * t["errors"]["range_km"], bool(t["meets_spec"])))
+        flight = _fly(aimed, bank_rad)
+        tries.append(AimTry(new_m / 1000.0, flight.range_error_m, flight.meets_spec, flight))
         slope = min(_SLOPE_MAX, max(_SLOPE_MIN, (error_m - tries[-1].range_error_m) / (new_m - offset_m)))
         offset_m, error_m = new_m, tries[-1].range_error_m
     return tuple(tries)
 
 
-def _bank_plan(setup: FlightSetup, robust: bool) -> PreEntryPlan:
-    """The pre-entry bank by the profile's rule (module docstring)."""
+def _bank_plan(setup: FlightSetup, robust: bool) -> tuple[PreEntryPlan, LoopState | None]:
+    """The pre-entry bank by the profile's rule (module docstring), and the kept bank's pre-entry if the rule did
+    not fly it on (the plan's ``flight`` None)."""
     candidates, states = [], {}
     for bank in setup.nodes.guidance.pre_entry_sweep_rad():
         state = fly_pre_entry(setup, bank)
@@ -159,24 +189,25 @@ def _bank_plan(setup: FlightSetup, robust: bool) -> PreEntryPlan:
     if not valid:
         raise RuntimeError("no pre-entry bank of the sweep reaches the end of pre-entry without climbing")
     if states[valid[0].bank_rad].guidance.law.planned_by_closed_loop_flights or (robust and corner_setups(setup)):
-        return _kept_by_ground_flights(setup, candidates, valid, states, robust)
+        return _kept_by_ground_flights(setup, candidates, valid, states, robust), None
     best = min(valid, key=lambda c: abs(c.range_error_m))
     tie_m = setup.nodes.guidance.pre_entry_sweep_tie_km * 1000.0
     gentlest = min((c for c in valid if abs(c.range_error_m) <= abs(best.range_error_m) + tie_m),
                    key=lambda c: c.bank_rad)
     if gentlest is not best:
-        t = _ground_flight(setup, states[gentlest.bank_rad])
-        if t["meets_spec"]:
-            best = _flown(gentlest, t)
+        flight = _fly(setup, start=states[gentlest.bank_rad])
+        if flight.meets_spec:
+            best = _flown(gentlest, flight)
             candidates = [best if c.bank_rad == best.bank_rad else c for c in candidates]
-    return PreEntryPlan(best.bank_rad, tuple(candidates))
+            return PreEntryPlan(best.bank_rad, tuple(candidates), flight=flight), None
+    return PreEntryPlan(best.bank_rad, tuple(candidates)), states[best.bank_rad]
 
 
-def _flown(c: SweepCandidate, terminal: dict) -> SweepCandidate:
-    """The candidate with its whole ground flight's report terminal."""
-    e = terminal["errors"]
-    return replace(c, flown_miss_m=1000.0 * e["miss_distance_km"], flown_range_error_m=1000.0 * e["range_km"],
-                   flown_meets_spec=bool(terminal["meets_spec"]))
+def _flown(c: SweepCandidate, flight: GroundFlight) -> SweepCandidate:
+    """The candidate with its whole ground flight's outcome."""
+    e = flight.terminal["errors"]
+    return replace(c, flown_miss_m=1000.0 * e["miss_distance_km"], flown_range_error_m=flight.range_error_m,
+                   flown_meets_spec=flight.meets_spec)
 
 
 def corner_setups(setup: FlightSetup) -> tuple[FlightSetup, ...]:
@@ -199,15 +230,15 @@ def _kept_by_ground_flights(setup: FlightSetup, candidates: list[SweepCandidate]
     least, the smallest within ``_CORNER_TIE_KM`` of it (module docstring); none meets the spec: the least miss."""
     corners = corner_setups(setup) if robust else ()
     flown: dict[float, SweepCandidate] = {}
+    flights: dict[float, GroundFlight] = {}
     for c in sorted(valid, key=lambda c: c.bank_rad):
-        t = _ground_flight(setup, states[c.bank_rad])
-        flown[c.bank_rad] = _flown(c, t)
-        if not t["meets_spec"]:
+        flights[c.bank_rad] = flight = _fly(setup, start=states[c.bank_rad])
+        flown[c.bank_rad] = _flown(c, flight)
+        if not flight.meets_spec:
             continue
         if not corners:
             break
-        misses = [closed_loop_terminal(k, fly_closed_loop(k, pre_entry_bank_rad=c.bank_rad))["errors"]
-                  ["miss_distance_km"] for k in corners]
+        misses = [_fly(k, c.bank_rad).terminal["errors"]["miss_distance_km"] for k in corners]
         flown[c.bank_rad] = replace(flown[c.bank_rad], corner_miss_m=1000.0 * max(misses))
     met = [c for c in flown.values() if c.flown_meets_spec]
     if not met:
@@ -217,7 +248,7 @@ def _kept_by_ground_flights(setup: FlightSetup, candidates: list[SweepCandidate]
     else:
         least = min(c.corner_miss_m for c in met)
         kept = min(c.bank_rad for c in met if c.corner_miss_m <= least + 1000.0 * _CORNER_TIE_KM)
-    return PreEntryPlan(kept, tuple(flown.get(c.bank_rad, c) for c in candidates))
+    return PreEntryPlan(kept, tuple(flown.get(c.bank_rad, c) for c in candidates), flight=flights[kept])
 
 
 def _pulled_out(setup: FlightSetup, state: LoopState, bank_rad: float) -> bool:
@@ -232,8 +263,3 @@ def _pulled_out(setup: FlightSetup, state: LoopState, bank_rad: float) -> bool:
     at_pull_out = state.guidance.law.ending_pre_entry_at_pull_out(setup.nodes.guidance)
     again = fly_pre_entry(setup.with_parameters(guidance=at_pull_out), bank_rad)
     return any(p.flight_path_angle_rad > 0.0 for p in again.points)
-
-
-def _ground_flight(setup: FlightSetup, pre_entry: LoopState) -> dict:
-    """The report terminal of the whole flight on from a candidate's pre-entry (consumed: flown on in place)."""
-    return closed_loop_terminal(setup, fly_closed_loop(setup, start=pre_entry))

@@ -3,6 +3,7 @@ with a known linear answer, and real ground flights: a near-edge target the guid
 is flown to the spec with it, and the nominal IXV flight needs none."""
 import math
 from dataclasses import replace
+from types import SimpleNamespace
 
 import pytest
 
@@ -16,12 +17,12 @@ def _stand_in(monkeypatch, range_error_km):
     """Flights replaced by their range error as a function of the aim offset: ``range_error_km(offset_km)``."""
     flown = []
 
-    def fly(setup, pre_entry_bank_rad=None):
+    def fly(setup, pre_entry_bank_rad=None, start=None):
         flown.append(setup.nodes.guidance.range_aim_offset_km)
-        return setup.nodes.guidance.range_aim_offset_km
+        return SimpleNamespace(offset_km=setup.nodes.guidance.range_aim_offset_km, stop_reason="mach_trigger")
 
-    def terminal(setup, offset_km):
-        e = range_error_km(offset_km)
+    def terminal(setup, result):
+        e = range_error_km(result.offset_km)
         return {"errors": {"range_km": e, "miss_distance_km": abs(e)}, "meets_spec": abs(e) < 10.0}
 
     monkeypatch.setattr(pre_entry, "fly_closed_loop", fly)
@@ -61,7 +62,8 @@ def test_the_aim_search_stops_at_its_iterations_and_at_the_offset_bound(repo, mo
 def test_a_near_edge_target_flown_long_is_flown_to_the_spec_with_its_aim_offset(repo):
     """IXV, Shuttle-style profile, a target 4650 km away (150 km inside the physical near edge, 4496 km), planned as
     the band search plans it (no corner flights): the ground flight without an offset ends more than 10 km long (out
-    of the spec); the plan's offset, flown, ends within the search's 5 km tolerance, to the spec."""
+    of the spec); the plan's offset, flown, ends within the search's 5 km tolerance, to the spec, and is the flight
+    the plan carries, to the bit."""
     setup = aimed_at(FlightSetup.from_files(repo / "scenarios" / "ixv_nominal.yaml"), 4650.0)
     plan = pre_entry.plan_pre_entry_bank(setup, robust=False)
     plain = closed_loop_terminal(setup, fly_closed_loop(setup, pre_entry_bank_rad=plan.bank_rad))
@@ -70,6 +72,7 @@ def test_a_near_edge_target_flown_long_is_flown_to_the_spec_with_its_aim_offset(
     aimed = pre_entry.with_plan(setup, plan)
     t = closed_loop_terminal(aimed, fly_closed_loop(aimed, pre_entry_bank_rad=plan.bank_rad))
     assert t["meets_spec"] and abs(t["errors"]["range_km"]) <= setup.nodes.guidance.plan_aim_tolerance_km
+    assert plan.flight.terminal == t  # the plan carries that flight (the band search does not fly it again)
     assert plan.parameters() == {"pre_entry_bank_deg": math.degrees(plan.bank_rad),
                                  "range_aim_offset_km": plan.aim_offset_km}
 
@@ -85,6 +88,9 @@ def test_the_nominal_flight_needs_no_aim_offset(repo, profile):
     assert plan.aim_offset_km == 0.0 and plan.aim_tries == ()
     assert math.degrees(plan.bank_rad) == pytest.approx(16.0)
     assert plan.bank_rad == pre_entry.plan_pre_entry_bank(setup, robust=False).bank_rad
+    fresh = closed_loop_terminal(setup.on_the_ground(), fly_closed_loop(setup.on_the_ground(),
+                                                                        pre_entry_bank_rad=plan.bank_rad))
+    assert plan.flight.terminal == fresh  # flown on from the sweep's pre-entry: the same flight as from the start
 
 
 def test_the_corner_flights_keep_the_bank_that_stays_in_reach_of_a_lofted_vehicle(repo):
