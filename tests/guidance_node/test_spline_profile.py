@@ -242,19 +242,24 @@ def test_kept_rows_after_moving_node_14_equal_rows_built_afresh(model):
         assert np.array_equal(fresh.rows_ascending(x), fresh.rows(x))
 
 
-@pytest.mark.parametrize("mode, range_to_go_km, heat_flux_peak_only", [
-    ("far_from_ceiling", 3600.0, True),  # high profile, far target: nodes 11-13 down
-    ("far_from_dynamic_pressure", 2300.0, True),  # near target: nodes 11-13 up
-    ("far_from_dynamic_pressure", 4500.0, False),  # nodes 4-5 on the lower limitation: nodes 4-13 down
+@pytest.mark.parametrize("mode, range_to_go_km, heat_flux_peak_only, straight_line_moved", [
+    ("far_from_ceiling", 3600.0, True, True),  # high profile, far target: nodes 11-13 down
+    ("far_from_dynamic_pressure", 2300.0, True, False),  # near target: nodes 11-13 up, enough on their own
+    ("far_from_dynamic_pressure", 2150.0, True, True),  # nearer: nodes 11-13 up as far as they go, then 4-10
+    ("far_from_dynamic_pressure", 4500.0, False, True),  # nodes 4-5 on the lower limitation: nodes 4-13 down
 ])
 def test_handover_translation_reaches_the_range_to_go_past_the_straight_line_limits(model, mode, range_to_go_km,
-                                                                                    heat_flux_peak_only):
+                                                                                    heat_flux_peak_only,
+                                                                                    straight_line_moved):
     """Thesis 4.5 stage 1 moves the straight-line nodes 4-10 rigidly; where they reach a limitation first, the
     heat-flux-peak nodes 11-13 follow, each the same fraction of its distance to the limitation on that side,
-    then (if a limitation still stops them) nodes 4-13. Checked: the predicted range equals the range to go
-    (Newton's 50 m), the straight line touches its limitation, nodes 11-13 moved by one common fraction when
-    they alone had to move, and the profile does not leave its limitations (where a mode's splines overshoot
-    them between nodes, it goes no farther out)."""
+    then (if a limitation still stops them) nodes 4-13. For less range the heat-flux-peak nodes go first, and the
+    straight line moves only for what they cannot remove (its upper limitation is the drag kept in reserve for
+    the flight's reversals). Checked: the predicted range equals the range to go (Newton's 50 m); for more range
+    the straight line touches its limitation; for less it is shifted rigidly, and only when nodes 11-13 stopped
+    short; nodes 11-13 moved by one common fraction when they alone moved toward the limitation; the profile
+    does not leave its limitations (where a mode's splines overshoot them between nodes, it goes no farther
+    out)."""
     from guidance_node.drag_model import specific_energy_jpkg
     from guidance_node.navigation_state import NavigationState
     from reentry_common.topics import GuidancePhase as Phase
@@ -274,7 +279,13 @@ def test_handover_translation_reaches_the_range_to_go_past_the_straight_line_lim
     x = np.linspace(v[3], v[9], 400)
     straight = law.basis.rows(x) @ law.d
     side = law.limits.lower_at(x) if farther else law.limits.upper_at(x)
-    assert np.min(np.abs(straight - side)) < 1e-3
+    shift = law.d[3:10] - before[3:10]
+    if farther:
+        assert np.min(np.abs(straight - side)) < 1e-3
+    elif straight_line_moved:
+        assert shift[0] > 0.0 and np.ptp(shift) < 1e-9  # rigid
+    else:
+        assert not shift.any()
     if heat_flux_peak_only:
         limit = law.limits.lower_at(v[10:13]) if farther else law.limits.upper_at(v[10:13])
         fraction = (law.d[10:13] - before[10:13]) / (limit - before[10:13])
