@@ -34,10 +34,10 @@ import math
 from dataclasses import dataclass, replace
 
 from reentry_common.earth import destination_point, initial_bearing_rad
-from reentry_sil.reports.report import closed_loop_terminal, describe_limits_exceeded
-from reentry_sil.runs.direct_loop import FlightSetup, fly_closed_loop
+from reentry_sil.reports.report import describe_limits_exceeded
+from reentry_sil.runs.direct_loop import FlightSetup
 
-from .pre_entry import GroundFlight, plan_pre_entry_bank, with_plan
+from .pre_entry import fly_and_report, plan_pre_entry_bank, with_plan
 
 __all__ = ["GuidanceBand", "aimed_at", "guidance_band"]
 
@@ -96,9 +96,7 @@ def _fly(setup: FlightSetup, distance_km: float, as_target: bool = True) -> _Flo
     plan = plan_pre_entry_bank(aimed, aim=as_target, robust=False)
     flight = plan.flight  # the plan's own flight of its bank and offset, when it flew one
     if flight is None:
-        aimed = with_plan(aimed, plan)
-        result = fly_closed_loop(aimed, pre_entry_bank_rad=plan.bank_rad)
-        flight = GroundFlight(closed_loop_terminal(aimed, result), result.stop_reason)
+        flight = fly_and_report(with_plan(aimed, plan), plan.bank_rad)
     terminal = flight.terminal
     over = describe_limits_exceeded(terminal["peaks"], setup.guidance_vehicle.limits)
     return _Flown(terminal["range_flown_km"], flight.stop_reason, over, flight.meets_spec)

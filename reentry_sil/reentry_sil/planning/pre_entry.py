@@ -59,7 +59,8 @@ from reentry_common.node_parameters import parameter_specs
 from reentry_sil.reports.report import closed_loop_terminal
 from reentry_sil.runs.direct_loop import FlightSetup, LoopState, fly_closed_loop, fly_pre_entry
 
-__all__ = ["GroundFlight", "SweepCandidate", "PreEntryPlan", "plan_pre_entry_bank", "with_plan"]
+__all__ = ["GroundFlight", "SweepCandidate", "PreEntryPlan", "fly_and_report", "plan_pre_entry_bank",
+           "with_plan"]
 
 _SLOPE_MIN, _SLOPE_MAX = 0.3, 1.5  # the secant's d(range flown)/d(aim offset), kept within these
 _CORNER_TIE_KM = 2.0  # banks whose worse corner misses within this of the least are ties: the smallest is kept
@@ -82,9 +83,9 @@ class GroundFlight:
         return 1000.0 * self.terminal["errors"]["range_km"]
 
 
-def _fly(setup: FlightSetup, bank_rad: float | None = None, start: LoopState | None = None) -> GroundFlight:
-    """The whole ground flight at ``bank_rad`` from the start, or on from a pre-entry ``start`` (consumed: flown on
-    in place)."""
+def fly_and_report(setup: FlightSetup, bank_rad: float | None = None, start: LoopState | None = None) -> GroundFlight:
+    """The whole closed-loop flight of ``setup`` (the planner's: on the ground, or a corner of it) at ``bank_rad`` from
+    the start, or on from a pre-entry ``start`` (consumed: flown on in place), with its report terminal."""
     r = fly_closed_loop(setup, pre_entry_bank_rad=bank_rad, start=start)
     return GroundFlight(closed_loop_terminal(setup, r), r.stop_reason)
 
@@ -143,7 +144,7 @@ def plan_pre_entry_bank(setup: FlightSetup, aim: bool = True, robust: bool = Tru
         return plan
     chosen, flight = plan.chosen, plan.flight
     if flight is None:  # the Shuttle-style rule's least-error bank: flown on from its pre-entry
-        flight = _fly(setup, start=unflown)
+        flight = fly_and_report(setup, start=unflown)
         chosen = replace(chosen, flown_range_error_m=flight.range_error_m, flown_meets_spec=flight.meets_spec)
     tries = _aim_search(setup, plan.bank_rad, chosen)
     first = AimTry(0.0, chosen.flown_range_error_m, chosen.flown_meets_spec, flight)
@@ -165,7 +166,7 @@ def _aim_search(setup: FlightSetup, bank_rad: float, chosen: SweepCandidate) -> 
         if new_m == offset_m:
             break  # at the bound already: no flight farther along
         aimed = setup.with_parameters(guidance=replace(g, range_aim_offset_km=new_m / 1000.0))
-        flight = _fly(aimed, bank_rad)
+        flight = fly_and_report(aimed, bank_rad)
         tries.append(AimTry(new_m / 1000.0, flight.range_error_m, flight.meets_spec, flight))
         slope = min(_SLOPE_MAX, max(_SLOPE_MIN, (error_m - tries[-1].range_error_m) / (new_m - offset_m)))
         offset_m, error_m = new_m, tries[-1].range_error_m
@@ -195,7 +196,7 @@ def _bank_plan(setup: FlightSetup, robust: bool) -> tuple[PreEntryPlan, LoopStat
     gentlest = min((c for c in valid if abs(c.range_error_m) <= abs(best.range_error_m) + tie_m),
                    key=lambda c: c.bank_rad)
     if gentlest is not best:
-        flight = _fly(setup, start=states[gentlest.bank_rad])
+        flight = fly_and_report(setup, start=states[gentlest.bank_rad])
         if flight.meets_spec:
             best = _flown(gentlest, flight)
             candidates = [best if c.bank_rad == best.bank_rad else c for c in candidates]
@@ -232,13 +233,13 @@ def _kept_by_ground_flights(setup: FlightSetup, candidates: list[SweepCandidate]
     flown: dict[float, SweepCandidate] = {}
     flights: dict[float, GroundFlight] = {}
     for c in sorted(valid, key=lambda c: c.bank_rad):
-        flights[c.bank_rad] = flight = _fly(setup, start=states[c.bank_rad])
+        flights[c.bank_rad] = flight = fly_and_report(setup, start=states[c.bank_rad])
         flown[c.bank_rad] = _flown(c, flight)
         if not flight.meets_spec:
             continue
         if not corners:
             break
-        misses = [_fly(k, c.bank_rad).terminal["errors"]["miss_distance_km"] for k in corners]
+        misses = [fly_and_report(k, c.bank_rad).terminal["errors"]["miss_distance_km"] for k in corners]
         flown[c.bank_rad] = replace(flown[c.bank_rad], corner_miss_m=1000.0 * max(misses))
     met = [c for c in flown.values() if c.flown_meets_spec]
     if not met:
