@@ -41,7 +41,7 @@ guidance_node:
     guidance_band_margin_km: 50.0                            # a target is accepted inside the guidance band (the ranges this guidance flies to from the entry point) less this margin at each end [km] (>= 0)
     range_aim_offset_km: 0.0                                 # the longitudinal guidance aims this much short of the target's range to go (negative: beyond it); set by the pre-flight plan from its closed-loop ground flight (plan_aim_tolerance_km) [km] (in [-200, 200])
     plan_aim_tolerance_km: 5.0                               # a pre-flight plan whose closed-loop ground flight ends farther than this from the target's range flies again with an aim offset (range_aim_offset_km), up to plan_aim_iterations times [km] (> 0)
-    plan_aim_iterations: 3                                   # ground flights of the pre-flight plan's aim-offset search (0: no offset) [-] (>= 0)
+    plan_aim_iterations: 5                                   # ground flights of the pre-flight plan's aim-offset search (0: no offset) [-] (>= 0)
     plan_corner_flight_path_angle_deg: 0.07                  # the plan's corner flights: entry flight-path angle offset, shallower (long corner) and steeper (short corner); of the pre-entry banks whose ground flight meets the spec, the one whose worse corner misses least is kept (all plan_corner_* 0: no corner flights) [deg] (in [0, 1])
     plan_corner_speed_mps: 10.0                              # the corner flights' entry speed offset, faster (long) and slower (short) [m/s] (in [0, 100])
     plan_corner_lift_coefficient_scale: 0.07                 # the corner flights' plant lift coefficient, 1 + this (long) and 1 - this (short) [-] (in [0, 0.5])

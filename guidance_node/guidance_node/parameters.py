@@ -133,8 +133,9 @@ class GuidanceParameters(SplineProfileParameters):
         "no offset",
     )
     plan_aim_iterations: int = describe(
-        3, "ground flights of the pre-flight plan's aim-offset search (0: no offset) [-]", minimum=0,
-        source="this project (issue 13): a secant search; the flown range's slope in the aim is 0.6-1",
+        5, "ground flights of the pre-flight plan's aim-offset search (0: no offset) [-]", minimum=0,
+        source="this project (issue 13): a secant search, then regula falsi once two flights bracket the target; "
+        "the flown range's slope in the aim is 0.4-1 (a near-edge target 57 km long took 4 flights)",
     )
     plan_corner_flight_path_angle_deg: float = describe(
         0.07,

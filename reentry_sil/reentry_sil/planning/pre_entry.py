@@ -36,9 +36,10 @@ such a bank too). Cost: two flights per bank flown to the spec (IXV: 6 s -> 17 s
 target's. Where that is more than ``plan_aim_tolerance_km`` (near a band's edge: the range prediction does not see
 the vehicle's lag behind a steep profile nor the drag its bank reversals cost once the profile rests on a limit),
 the flight is flown again with the longitudinal guidance aimed short of the target by an offset
-(``range_aim_offset_km``), found by a secant search on the flown range (``plan_aim_iterations`` flights at most).
-The offset whose flight meets the spec with the least range error is kept (the first flight's, 0, among them if it
-met the spec); none: 0. A flight within the tolerance flies no offset (every nominal flight: they end within
+(``range_aim_offset_km``), found by a secant search on the flown range, then regula falsi once one flight ended
+long and one short (``plan_aim_iterations`` flights at most). The offset whose flight meets the spec with the least
+range error is kept (the first flight's, 0, among them if it met the spec); none: the least miss of the flights
+within the corridor limits. A flight within the tolerance flies no offset (every nominal flight: they end within
 1-2 km).
 
 The plan carries the ground flight it kept (:attr:`PreEntryPlan.flight`, the kept bank at the kept offset), so a
@@ -147,22 +148,39 @@ def plan_pre_entry_bank(setup: FlightSetup, aim: bool = True, robust: bool = Tru
         flight = fly_and_report(setup, start=unflown)
         chosen = replace(chosen, flown_range_error_m=flight.range_error_m, flown_meets_spec=flight.meets_spec)
     tries = _aim_search(setup, plan.bank_rad, chosen)
-    first = AimTry(0.0, chosen.flown_range_error_m, chosen.flown_meets_spec, flight)
-    kept = [a for a in (first,) + tries if a.meets_spec]
-    best = min(kept, key=lambda a: abs(a.range_error_m)) if kept else first
+    best = _kept_aim((AimTry(0.0, chosen.flown_range_error_m, chosen.flown_meets_spec, flight),) + tries)
     return replace(plan, aim_offset_km=best.offset_km, aim_tries=tries, flight=best.flight)
+
+
+def _kept_aim(tries: tuple[AimTry, ...]) -> AimTry:
+    """Of the aim tries (the first: offset 0), the one flown to the spec with the least range error; none: the least
+    miss distance of those within the corridor limits (none: the first)."""
+    met = [a for a in tries if a.meets_spec]
+    if met:
+        return min(met, key=lambda a: abs(a.range_error_m))
+    inside = [a for a in tries if a.flight is not None and not a.flight.terminal.get("limits_exceeded")]
+    return min(inside, key=lambda a: a.flight.terminal["errors"]["miss_distance_km"]) if inside else tries[0]
 
 
 def _aim_search(setup: FlightSetup, bank_rad: float, chosen: SweepCandidate) -> tuple[AimTry, ...]:
     """The ground flights of the aim-offset search (module docstring): a secant on the range flown against the
-    offset from the kept bank's flight (offset 0), its slope kept within [``_SLOPE_MIN``, ``_SLOPE_MAX``]."""
+    offset from the kept bank's flight (offset 0), its slope kept within [``_SLOPE_MIN``, ``_SLOPE_MAX``]; once one
+    flight ended long and one short, the next offset interpolates between the long and the short flight nearest the
+    target's range (regula falsi), so it stays inside that bracket (the range flown is not linear in the aim: a secant
+    from the two latest flights overshot, and a near-edge target 57 km long was left 10 km long after 3 flights)."""
     g = setup.nodes.guidance
     tolerance_m, bound_m = 1000.0 * g.plan_aim_tolerance_km, 1000.0 * _AIM_OFFSET_MAX_KM
     offset_m, error_m = 0.0, chosen.flown_range_error_m
+    flown = [(offset_m, error_m)]  # (offset, range error) of every flight, the first one's included
     tries: list[AimTry] = []
     slope = 1.0
     while abs(error_m) > tolerance_m and len(tries) < g.plan_aim_iterations:
-        new_m = min(bound_m, max(-bound_m, offset_m + error_m / slope))
+        longs, shorts = [f for f in flown if f[1] > 0.0], [f for f in flown if f[1] < 0.0]
+        if longs and shorts:
+            (xa, ea), (xb, eb) = min(longs, key=lambda f: f[1]), max(shorts, key=lambda f: f[1])
+            new_m = xa + ea * (xb - xa) / (ea - eb)
+        else:
+            new_m = min(bound_m, max(-bound_m, offset_m + error_m / slope))
         if new_m == offset_m:
             break  # at the bound already: no flight farther along
         aimed = setup.with_parameters(guidance=replace(g, range_aim_offset_km=new_m / 1000.0))
@@ -170,6 +188,7 @@ def _aim_search(setup: FlightSetup, bank_rad: float, chosen: SweepCandidate) -> 
         tries.append(AimTry(new_m / 1000.0, flight.range_error_m, flight.meets_spec, flight))
         slope = min(_SLOPE_MAX, max(_SLOPE_MIN, (error_m - tries[-1].range_error_m) / (new_m - offset_m)))
         offset_m, error_m = new_m, tries[-1].range_error_m
+        flown.append((offset_m, error_m))
     return tuple(tries)
 
 

@@ -59,6 +59,42 @@ def test_the_aim_search_stops_at_its_iterations_and_at_the_offset_bound(repo, mo
     assert pre_entry._aim_search(lone, 0.5, chosen) == ()
 
 
+def test_the_aim_search_stays_inside_the_bracket_once_flights_end_long_and_short(repo, monkeypatch):
+    """The range error against the aim offset of a near-edge far_from_heat_flux target (sweep seed 91, case 78, 3937
+    km, pre-entry bank 70 deg), piecewise linear through its flown points (0, 57.1), (57.1, 34.1), (103.5, 10.3),
+    (113.8, 8.2), (120.1, 2.3), (141.5, -27.9) km: flat near the answer, steep past it. The secant's first two tries
+    bracket it (57.1 km long, 141.8 km short); every later try lies inside the bracket and the search ends within
+    the tolerance (5 km). A secant on the two latest flights (both long at 103.7 and 113.9) would have jumped back to
+    the short side (113.9 + 8.1 / 0.3 = 141 km)."""
+    import numpy as np
+
+    xs, es = [0.0, 57.1, 103.5, 113.8, 120.1, 141.5], [57.1, 34.1, 10.3, 8.2, 2.3, -27.9]
+    flown = _stand_in(monkeypatch, lambda x: float(np.interp(x, xs, es)))
+    setup = FlightSetup.from_files(repo / "scenarios" / "ixv_nominal.yaml")
+    chosen = pre_entry.SweepCandidate(1.2, 0.0, 7000.0, 300.0, False, 59_300.0, 57_100.0, False)
+    tries = pre_entry._aim_search(setup, 1.2, chosen)
+    assert flown[:2] == pytest.approx([57.1, 57.1 + 34.1 / (23.0 / 57.1)])
+    assert all(57.1 < x < flown[1] for x in flown[2:]) and len(flown) <= 5
+    assert abs(tries[-1].range_error_m) <= 5_000.0 and tries[-1].meets_spec
+
+
+def _aim_try(offset_km, range_km, limits=()):
+    terminal = {"errors": {"range_km": range_km, "miss_distance_km": abs(range_km)}, "meets_spec": False,
+                "limits_exceeded": list(limits)}
+    return pre_entry.AimTry(offset_km, 1000.0 * range_km, False, pre_entry.GroundFlight(terminal, "mach_trigger"))
+
+
+def test_with_no_aim_flown_to_the_spec_the_least_miss_inside_the_corridor_is_kept():
+    """No flight of the search met the spec: the plan flies the try that missed least among those within the corridor
+    limits (10.3 km long at 103.5 km of aim), not the offset 0 (57.1 km long) nor a closer one over a limit; with none
+    inside the limits, the first (offset 0)."""
+    tries = (_aim_try(0.0, 57.1), _aim_try(57.1, 34.1), _aim_try(141.5, -27.9), _aim_try(103.5, 10.3),
+             _aim_try(120.0, 1.0, ["heat flux"]))
+    assert pre_entry._kept_aim(tries).offset_km == 103.5
+    over = tuple(_aim_try(a.offset_km, a.range_error_m / 1000.0, ["heat flux"]) for a in tries)
+    assert pre_entry._kept_aim(over).offset_km == 0.0
+
+
 def test_a_near_edge_target_flown_long_is_flown_to_the_spec_with_its_aim_offset(repo):
     """IXV, Shuttle-style profile, a target 4650 km away (150 km inside the physical near edge, 4496 km), planned as
     the band search plans it (no corner flights): the ground flight without an offset ends more than 10 km long (out
