@@ -110,6 +110,18 @@ def qos_part(latched: bool) -> str:
     return ":1:,10:,:,:,," if latched else "::,10:,:,:,,"  # durability 1; rmw_zenoh leaves defaults empty
 
 
+def other_tokens(session, domain: int, zid: str, deadline: float) -> list[dict]:
+    """The parsed liveliness tokens of the other sessions on the domain, queried again every 0.1 s until there is one
+    (a loaded machine may answer the first query before the router has passed on the other sessions' tokens) or
+    until the deadline (then none: the test reports it)."""
+    while True:
+        keys = [str(r.ok.key_expr) for r in session.liveliness().get(f"{ADMIN}/{domain}/**") if r.ok is not None]
+        others = [parse_token(k) for k in keys if f"/{zid}/" not in k]
+        if others or time.monotonic() >= deadline:
+            return others
+        time.sleep(0.1)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("role", choices=("listen", "talk", "latch"))
@@ -158,8 +170,7 @@ def main() -> int:
                        "recovery": zx.RecoveryConfig(heartbeat=True), "subscriber_detection": True}
         sub = zx.declare_advanced_subscriber(session, key, on_sample, **options)
         token = session.liveliness().declare_token(endpoint)
-        graph = [parse_token(str(r.ok.key_expr)) for r in session.liveliness().get(f"{ADMIN}/{args.domain}/**")
-                 if r.ok is not None]
+        graph = other_tokens(session, args.domain, zid, min(deadline, time.monotonic() + 10.0))
         out(ready=True, node_token=f"{base}/0/NN/%/%/{NODE}", token=endpoint, graph=graph)
         done.wait(max(0.0, deadline - time.monotonic()))
         sub.undeclare()

@@ -121,7 +121,7 @@ def test_run_with_foxglove_serves_the_flight(repo, tmp_path, reentry_sil_exe, pr
     run = subprocess.Popen(cmd, env=tag.env(), cwd=tmp_path, stdout=subprocess.DEVNULL,
                            stderr=subprocess.PIPE, text=True)
     try:
-        client = Client(port, timeout_s=30.0)
+        client = Client(port, timeout_s=120.0)  # the server comes up after the plan: ~17 s idle, 30 s and more loaded
         try:
             client.subscribe("/sim/navsat")
             fixes = client.frames(3, timeout_s=20.0, with_time=False)
