@@ -20,9 +20,10 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
-from reentry_common.earth import great_circle_range_m
+from reentry_common.earth import STANDARD_GRAVITY_MPS2, WGS84, great_circle_range_m
 from reentry_common.topics import GuidancePhase
 
+from .corridor_guard import drag_rate_mps3, drag_reference_cap_mps2, scale_height_m
 from .drag_model import specific_energy_jpkg
 from .guidance_model import GuidanceModel, GuidanceTarget, build_guidance_model
 from .lateral import LateralGuidance, heading_deadband_rad, heading_error_rad
@@ -157,6 +158,22 @@ class EntryGuidance:
                                             self.params.lift_to_drag_filter_time_s)
         self._lift_ratio_time_s = nav.time_s
 
+    def _guarded(self, drag_ref: float, nav: NavigationState) -> float:
+        """The drag reference capped by the corridor guard (:mod:`guidance_node.corridor_guard`), if on."""
+        p = self.shared_params
+        horizon = p.corridor_guard_horizon_s
+        if horizon <= 0.0:
+            return drag_ref
+        r = WGS84.equatorial_radius_m + nav.altitude_m
+        gravity = WGS84.mu_m3ps2 / (r * r)
+        sin_gamma = math.sin(nav.flight_path_angle_rad)
+        rate = drag_rate_mps3(nav.drag_mps2, nav.speed_mps, nav.flight_path_angle_rad,
+                              scale_height_m(self.model.drag_model.atmosphere, nav.altitude_m), gravity)
+        speed_ahead = nav.speed_mps - (nav.drag_mps2 + gravity * sin_gamma) * horizon
+        cap = drag_reference_cap_mps2(self.model.corridor.upper_at(speed_ahead),
+                                      p.corridor_guard_margin_g * STANDARD_GRAVITY_MPS2, rate, horizon)
+        return min(drag_ref, cap)
+
     @property
     def profile(self):
         """The current (corrected) profile of the law."""
@@ -195,6 +212,8 @@ class EntryGuidance:
         if phase != Phase.PRE_ENTRY:
             law.correct(phase, speed, energy, aimed)
         drag_ref = law.evaluate(phase, speed, energy)
+        if phase != Phase.PRE_ENTRY:
+            drag_ref = self._guarded(drag_ref, nav)
 
         heading_error = heading_error_rad(
             nav.latitude_rad, nav.longitude_rad, nav.heading_rad, self.target.latitude_rad, self.target.longitude_rad

@@ -90,6 +90,22 @@ class GuidanceParameters(SplineProfileParameters):
         source="this project (issue 13): the pull-out; the spline profile has its own "
         "(spline_pre_entry_climb_exit_flight_path_angle_deg)",
     )
+    corridor_guard_horizon_s: float = describe(
+        0.0,
+        "after pre-entry the drag reference is capped by the upper limit this far ahead along the present motion, "
+        "less corridor_guard_margin_g and the drag the motion adds meanwhile (guidance_node.corridor_guard; 0: "
+        "off; the spline profile has its own, spline_corridor_guard_horizon_s) [s]",
+        minimum=0.0,
+        source="this project (issue 13): off with the Shuttle-style profile, whose campaigns were measured without "
+        "it",
+    )
+    corridor_guard_margin_g: float = describe(
+        0.05,
+        "the corridor guard keeps the drag this far below the upper limit [g]",
+        minimum=0.0,
+        source="this project (issue 13): within the profiles' own margins below the upper limit (0.1-0.2 g with the "
+        "spline profile), so that a profile on its upper limitation is not capped while the drag follows it",
+    )
     terminal_drag_adaptation_time_s: float = describe(
         20.0,
         "time constant of the sensed-over-modelled drag ratio that scales the terminal drag the profile aims at "

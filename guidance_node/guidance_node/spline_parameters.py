@@ -137,6 +137,14 @@ class SplineProfileParameters(NodeParameters):
         "150-200 s behind a steep profile, and ends long: 14 of the 21 out-of-spec far_from_heat_flux Monte "
         "Carlo cases (seed 2026), 10-56 km long with L/D 2-13 % above the guidance's. At -0.3 deg, 7 of 10 "
         "of them re-flown are in spec, and 100 of 100 in-spec cases stay so")
+    spline_corridor_guard_horizon_s: float = describe(
+        10.0, "with the spline profile, corridor_guard_horizon_s (the drag reference capped by the upper limit this "
+        "far ahead along the present motion) [s]", minimum=0.0,
+        source="this project (fifteenth session): near the near edge of the shallow modes the heat-flux-peak "
+        "profile climbs to its upper limitation with the vehicle diving at 2.3 deg, and where the Connection "
+        "phase flattens the drag overshoots the profile by 1.8 m/s^2 (0.18 g against the mode's 0.15 g of "
+        "margin): 2 of 133 flights of the seed-91 far_from_dynamic_pressure sweep ended 0.7-1 % over the load "
+        "factor limit. 10 s: about the time the lift needs to turn a 2 deg dive at that drag")
     spline_reachable_bank_deg: float = describe(
         0.0, "after the hand-over the upper limitation is capped by the reachable drag: the drag of a flight at this "
         "constant bank from the hand-over state until it meets the upper limitation (90: the control node's "

@@ -384,13 +384,14 @@ class SplineProfileLaw(ProfileLaw):
         self.terminal = self.terminal.with_drag(drag_mps2)
 
     def shared_parameters(self, params: GuidanceParameters) -> GuidanceParameters:
-        """The shared logic with the spline's own end of pre-entry on a climb, cross-range deadband at high speed
-        and narrowing of it with the sensed L/D (their parameters' sources)."""
+        """The shared logic with the spline's own end of pre-entry on a climb, cross-range deadband at high speed,
+        narrowing of it with the sensed L/D and corridor guard (their parameters' sources)."""
         return replace(params, lateral_crossrange_deadband_high_speed_km=
                        params.spline_lateral_crossrange_deadband_high_speed_km,
                        lateral_crossrange_deadband_lift_gain=params.spline_lateral_crossrange_deadband_lift_gain,
                        pre_entry_climb_exit_flight_path_angle_deg=
-                       params.spline_pre_entry_climb_exit_flight_path_angle_deg)
+                       params.spline_pre_entry_climb_exit_flight_path_angle_deg,
+                       corridor_guard_horizon_s=params.spline_corridor_guard_horizon_s)
 
     def ending_pre_entry_at_pull_out(self, params: GuidanceParameters) -> GuidanceParameters:
         return replace(super().ending_pre_entry_at_pull_out(params),
