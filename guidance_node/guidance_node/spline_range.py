@@ -90,6 +90,18 @@ class _Cubic:
         self.c = not_a_knot_coefficients(self.x, _EYE[n])  # (4, n-1, n), C-contiguous
         self.last = n - 2
         self._inner = self.x[1:-1]
+        self._gauss_rows: np.ndarray | None = None
+
+    def gauss_rows(self) -> np.ndarray:
+        """The rows ``(n - 1, points, 14)`` at the Gauss-Legendre points of every interval between the breaks (the
+        points of :class:`RangeQuadrature`, the same arithmetic), made once: the straight line's serve every
+        flight of a guidance model (:func:`straight_line_spline` is made before flight)."""
+        if self._gauss_rows is None:
+            lo, hi = self.x[:-1], self.x[1:]
+            half = 0.5 * (hi - lo)
+            points = (0.5 * (lo + hi))[:, None] + half[:, None] * _GL_X[None, :]
+            self._gauss_rows = np.stack([self.ascending(p) for p in points])
+        return self._gauss_rows
 
     def _piece(self, v: float) -> int:
         """The polynomial piece of speed v (the end ones extrapolate, as scipy's): ``searchsorted`` of
@@ -222,7 +234,8 @@ class RangeQuadrature:
             self.rows[:7] = previous.rows[:7]  # intervals of nodes 4-11
             first = 7
         else:
-            first = 0
+            self.rows[:6] = basis.straight.gauss_rows()  # intervals of nodes 4-10: the straight line's, made once
+            first = 6
         for i in range(first, 10):
             spline = basis.straight if i < 6 else basis.connection if i == 6 else basis.heat_flux_peak
             self.rows[i] = spline.ascending(self.points[i])
