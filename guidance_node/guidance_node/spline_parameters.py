@@ -140,7 +140,7 @@ class SplineProfileParameters(NodeParameters):
     spline_corridor_guard_horizon_s: float = describe(
         10.0, "with the spline profile, corridor_guard_horizon_s (the drag reference capped by the upper limit this "
         "far ahead along the present motion) [s]", minimum=0.0,
-        source="this project (fifteenth session): near the near edge of the shallow modes the heat-flux-peak "
+        source="this project (sixteenth session): near the near edge of the shallow modes the heat-flux-peak "
         "profile climbs to its upper limitation with the vehicle diving at 2.3 deg, and where the Connection "
         "phase flattens the drag overshoots the profile by 1.8 m/s^2 (0.18 g against the mode's 0.15 g of "
         "margin): 2 of 133 flights of the seed-91 far_from_dynamic_pressure sweep ended 0.7-1 % over the load "
