@@ -21,7 +21,7 @@ import math
 
 from reentry_common.atmosphere import US76Atmosphere
 
-__all__ = ["scale_height_m", "drag_rate_mps3", "drag_reference_cap_mps2"]
+__all__ = ["scale_height_m", "speed_rate_mps2", "drag_rate_mps3", "drag_reference_cap_mps2"]
 
 _SCALE_HEIGHT_STEP_M = 1000.0
 
@@ -34,12 +34,16 @@ def scale_height_m(atmosphere: US76Atmosphere, altitude_m: float) -> float:
     return _SCALE_HEIGHT_STEP_M / math.log(rho_low / rho_high)
 
 
+def speed_rate_mps2(drag_mps2: float, flight_path_angle_rad: float, gravity_mps2: float) -> float:
+    """``dV/dt = -D - g sin(gamma)`` [m/s^2] (module docstring)."""
+    return -drag_mps2 - gravity_mps2 * math.sin(flight_path_angle_rad)
+
+
 def drag_rate_mps3(drag_mps2: float, speed_mps: float, flight_path_angle_rad: float, scale_height: float,
                    gravity_mps2: float) -> float:
     """``dD/dt`` [m/s^3] of the present motion (module docstring)."""
-    sin_gamma = math.sin(flight_path_angle_rad)
-    speed_rate = -drag_mps2 - gravity_mps2 * sin_gamma
-    return drag_mps2 * (-speed_mps * sin_gamma / scale_height + 2.0 * speed_rate / speed_mps)
+    speed_rate = speed_rate_mps2(drag_mps2, flight_path_angle_rad, gravity_mps2)
+    return drag_mps2 * (-speed_mps * math.sin(flight_path_angle_rad) / scale_height + 2.0 * speed_rate / speed_mps)
 
 
 def drag_reference_cap_mps2(upper_drag_ahead_mps2: float, margin_mps2: float, drag_rate: float,

@@ -23,7 +23,7 @@ from typing import NamedTuple
 from reentry_common.earth import STANDARD_GRAVITY_MPS2, WGS84, great_circle_range_m
 from reentry_common.topics import GuidancePhase
 
-from .corridor_guard import drag_rate_mps3, drag_reference_cap_mps2, scale_height_m
+from .corridor_guard import drag_rate_mps3, drag_reference_cap_mps2, scale_height_m, speed_rate_mps2
 from .drag_model import specific_energy_jpkg
 from .guidance_model import GuidanceModel, GuidanceTarget, build_guidance_model
 from .lateral import LateralGuidance, heading_deadband_rad, heading_error_rad
@@ -166,10 +166,9 @@ class EntryGuidance:
             return drag_ref
         r = WGS84.equatorial_radius_m + nav.altitude_m
         gravity = WGS84.mu_m3ps2 / (r * r)
-        sin_gamma = math.sin(nav.flight_path_angle_rad)
         rate = drag_rate_mps3(nav.drag_mps2, nav.speed_mps, nav.flight_path_angle_rad,
                               scale_height_m(self.model.drag_model.atmosphere, nav.altitude_m), gravity)
-        speed_ahead = nav.speed_mps - (nav.drag_mps2 + gravity * sin_gamma) * horizon
+        speed_ahead = nav.speed_mps + speed_rate_mps2(nav.drag_mps2, nav.flight_path_angle_rad, gravity) * horizon
         cap = drag_reference_cap_mps2(self.model.corridor.upper_at(speed_ahead),
                                       p.corridor_guard_margin_g * STANDARD_GRAVITY_MPS2, rate, horizon)
         return min(drag_ref, cap)

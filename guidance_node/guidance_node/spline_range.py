@@ -39,6 +39,13 @@ _GL_X, _GL_W = np.polynomial.legendre.leggauss(_GL_POINTS)
 _EYE = {n: np.eye(n) for n in (4, 7)}  # the unit vectors of a phase's nodes (4 or 7 of them)
 
 
+def _gauss_points(lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(points, half-widths) of the Gauss-Legendre rule on each interval [lo_i, hi_i]: points ``(intervals, n)``, the
+    half-widths a column (the weights are ``half * _GL_W``)."""
+    half = (0.5 * (hi - lo))[:, None]
+    return (0.5 * (lo + hi))[:, None] + half * _GL_X[None, :], half
+
+
 def not_a_knot_coefficients(x: np.ndarray, y: np.ndarray) -> np.ndarray:
     """The piecewise-cubic coefficients ``(4, len(x) - 1, columns)`` of the not-a-knot cubic spline through
     ``(x, y)`` (thesis eq. 83), for 4 or more points: scipy's ``CubicSpline(x, y, bc_type="not-a-knot").c``
@@ -97,9 +104,7 @@ class _Cubic:
         points of :class:`RangeQuadrature`, the same arithmetic), made once: the straight line's serve every
         flight of a guidance model (:func:`straight_line_spline` is made before flight)."""
         if self._gauss_rows is None:
-            lo, hi = self.x[:-1], self.x[1:]
-            half = 0.5 * (hi - lo)
-            points = (0.5 * (lo + hi))[:, None] + half[:, None] * _GL_X[None, :]
+            points, _ = _gauss_points(self.x[:-1], self.x[1:])
             self._gauss_rows = np.stack([self.ascending(p) for p in points])
         return self._gauss_rows
 
@@ -223,10 +228,8 @@ class RangeQuadrature:
         rows of the intervals below V11, on the same splines and points, are taken from it."""
         self.basis = basis
         s = basis.speeds
-        lo, hi = s[3:13], s[4:14]  # the 10 intervals of nodes 4-14
-        half = 0.5 * (hi - lo)
-        self.points = ((0.5 * (lo + hi))[:, None] + half[:, None] * _GL_X[None, :])  # (10, n)
-        self.weights = half[:, None] * _GL_W[None, :]
+        self.points, half = _gauss_points(s[3:13], s[4:14])  # (10, n): the 10 intervals of nodes 4-14
+        self.weights = half * _GL_W[None, :]
         # The Gauss points lie inside their intervals, each on one piece of its phase spline: 0-5 on the straight
         # line, 6 the connection, 7-9 the heat-flux peak.
         self.rows = np.empty((10, _GL_POINTS, NODE_COUNT))
