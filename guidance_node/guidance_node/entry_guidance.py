@@ -26,7 +26,7 @@ from reentry_common.topics import GuidancePhase
 from .corridor_guard import drag_rate_mps3, drag_reference_cap_mps2, scale_height_m, speed_rate_mps2
 from .drag_model import specific_energy_jpkg
 from .guidance_model import GuidanceModel, GuidanceTarget, build_guidance_model
-from .lateral import LateralGuidance, heading_deadband_rad, heading_error_rad
+from .lateral import LateralGuidance, heading_error_rad
 from .navigation_state import NavigationState
 from .parameters import GuidanceParameters
 from .profile_law import ProfileLaw
@@ -124,6 +124,8 @@ class EntryGuidance:
         self._terminal_drag: float | None = None  # the nominal terminal drag, kept at the first step after pre-entry
         self.lift_to_drag_ratio = 1.0  # sensed over modelled L/D, low-pass filtered after pre-entry
         self._lift_ratio_time_s: float | None = None
+        self.lateral_authority = math.nan  # sensed |L sin(bank)| / L, low-pass filtered after pre-entry
+        self._authority_time_s: float | None = None
 
     def _adapt_terminal_drag(self, nav: NavigationState) -> None:
         """The terminal drag scaled by the filtered ratio of the sensed drag to the onboard model's at the
@@ -158,6 +160,22 @@ class EntryGuidance:
                                             self.params.lift_to_drag_filter_time_s)
         self._lift_ratio_time_s = nav.time_s
 
+    def _estimate_lateral_authority(self, nav: NavigationState) -> None:
+        """The sensed lateral authority ``|L sin(bank)| / L`` (the lift's horizontal part over the lift, from the
+        accelerometer), low-pass filtered with ``lateral_authority_filter_time_s`` every step after pre-entry where
+        the sensed drag exceeds 0.5 m/s^2; NaN until then (the deadbands stay as they are)."""
+        lift, side = nav.lift_mps2, nav.lift_side_mps2
+        if not (nav.drag_mps2 > _RATIO_MIN_DRAG_MPS2 and lift > 0.0 and math.isfinite(side)):
+            return
+        a = min(1.0, abs(side) / lift)
+        last = self._authority_time_s
+        if last is None:
+            self.lateral_authority = a
+        else:
+            f = min(1.0, max(0.0, nav.time_s - last) / self.shared_params.lateral_authority_filter_time_s)
+            self.lateral_authority += (a - self.lateral_authority) * f
+        self._authority_time_s = nav.time_s
+
     def _guarded(self, drag_ref: float, nav: NavigationState) -> float:
         """The drag reference capped by the corridor guard (:mod:`guidance_node.corridor_guard`), if on."""
         p = self.shared_params
@@ -185,7 +203,6 @@ class EntryGuidance:
 
     def update(self, nav: NavigationState) -> GuidanceOutput:
         """One guidance step with the navigation state; returns the command for the controller."""
-        p = self.params
         law = self.law
         if law.profile is None:
             law.build(nav)
@@ -205,6 +222,7 @@ class EntryGuidance:
         if phase != Phase.PRE_ENTRY:
             self._adapt_terminal_drag(nav)
             self._estimate_lift_to_drag(nav)
+            self._estimate_lateral_authority(nav)
         aimed = range_to_go - self._aim_offset_m  # the range the longitudinal guidance aims to fly
         predicted = law.predict_range(speed, energy)
         range_error = aimed - predicted
@@ -217,7 +235,8 @@ class EntryGuidance:
         heading_error = heading_error_rad(
             nav.latitude_rad, nav.longitude_rad, nav.heading_rad, self.target.latitude_rad, self.target.longitude_rad
         )
-        sign, reversed_now = self.lateral.update(speed, heading_error, range_to_go, self.lift_to_drag_ratio)
+        sign, reversed_now = self.lateral.update(speed, heading_error, range_to_go, self.lift_to_drag_ratio,
+                                                 self.lateral_authority)
         hold = self.pre_entry_bank_rad if phase == Phase.PRE_ENTRY else math.nan
         return GuidanceOutput(
             phase,
@@ -228,7 +247,7 @@ class EntryGuidance:
             predicted,
             range_error,
             heading_error,
-            heading_deadband_rad(speed, p),
+            self.lateral.heading_deadband_rad(speed, self.lateral_authority),
             reversed_now,
             law.profile,
             law.status_values(),

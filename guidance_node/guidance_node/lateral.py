@@ -11,8 +11,10 @@ wings level.
 The deadband is linear in speed between two points and held outside them, wide at high speed
 where cross-range capability is large and narrow at the end (the Shuttle's 17.5 deg narrowing to
 10 deg, tightened for the IXV's lower L/D). A cross-range deadband, linear in speed too, can narrow with
-the sensed L/D (:func:`crossrange_deadband_m`). Reversals are inhibited below a minimum speed and after
-``lateral_reversals_max`` of them.
+the sensed L/D (:func:`crossrange_deadband_m`). Below the high-speed point both deadbands can narrow with the
+sensed lateral authority ``|L sin(bank)| / L`` (:func:`authority_scale`): a vehicle holding its drag with the
+lift near the vertical turns slowly, so the heading error it can take back after its last reversal is small.
+Reversals are inhibited below a minimum speed and after ``lateral_reversals_max`` of them.
 """
 from __future__ import annotations
 
@@ -23,7 +25,7 @@ from reentry_common.earth import initial_bearing_rad
 from .parameters import GuidanceParameters
 
 __all__ = ["heading_error_rad", "heading_deadband_rad", "crossrange_at_target_m", "crossrange_deadband_m",
-           "LateralGuidance"]
+           "authority_scale", "LateralGuidance"]
 
 
 def heading_error_rad(latitude_rad: float, longitude_rad: float, heading_rad: float,
@@ -64,6 +66,22 @@ def crossrange_deadband_m(speed_mps: float, params: GuidanceParameters, lift_to_
     return 1000.0 * (x_lo + f * (x_hi - x_lo)) * scale
 
 
+_AUTHORITY_SCALE_MIN = 0.4  # the deadbands narrow with the lateral authority to at most this fraction
+
+
+def authority_scale(speed_mps: float, params: GuidanceParameters, lateral_authority: float) -> float:
+    """The deadbands' factor for the sensed lateral authority ``a = |L sin(bank)| / L``: ``a / a_ref`` within
+    [0.4, 1] below ``lateral_deadband_high_speed_mps`` (``a_ref``: ``lateral_authority_reference``; 0: off), 1 above.
+
+    After a reversal at heading error ``dpsi`` the vehicle turns back at ``L sin(bank) / V``; the bearing to the
+    target turns meanwhile at ``V sin(dpsi) / d`` (range to go ``d``), faster as d shrinks, so a vehicle banking
+    little can only take back a small error late in the flight."""
+    ref = params.lateral_authority_reference
+    if ref <= 0.0 or speed_mps >= params.lateral_deadband_high_speed_mps or not math.isfinite(lateral_authority):
+        return 1.0
+    return min(1.0, max(_AUTHORITY_SCALE_MIN, lateral_authority / ref))
+
+
 class LateralGuidance:
     """Bank-sign logic with reversals; ``sign`` is +1 (bank right) or -1 (bank left)."""
 
@@ -72,25 +90,31 @@ class LateralGuidance:
         self.sign: float | None = None
         self.reversals = 0
 
+    def heading_deadband_rad(self, speed_mps: float, lateral_authority: float = math.nan) -> float:
+        """The heading deadband in force: ``Y(V)`` narrowed by the sensed lateral authority."""
+        return authority_scale(speed_mps, self.params, lateral_authority) * heading_deadband_rad(speed_mps, self.params)
+
     def _outside(self, speed_mps: float, heading_error: float, range_to_go_m: float | None,
-                 lift_to_drag_ratio: float) -> bool:
-        if abs(heading_error) > heading_deadband_rad(speed_mps, self.params):
+                 lift_to_drag_ratio: float, lateral_authority: float) -> bool:
+        scale = authority_scale(speed_mps, self.params, lateral_authority)
+        if abs(heading_error) > scale * heading_deadband_rad(speed_mps, self.params):
             return True
-        x = crossrange_deadband_m(speed_mps, self.params, lift_to_drag_ratio)
+        x = scale * crossrange_deadband_m(speed_mps, self.params, lift_to_drag_ratio)
         return range_to_go_m is not None and x > 0.0 and abs(crossrange_at_target_m(range_to_go_m, heading_error)) > x
 
     def update(self, speed_mps: float, heading_error: float, range_to_go_m: float | None = None,
-               lift_to_drag_ratio: float = 1.0) -> tuple[float, bool]:
+               lift_to_drag_ratio: float = 1.0, lateral_authority: float = math.nan) -> tuple[float, bool]:
         """Return (sign, reversed this step). The first call picks the sign that reduces the error. With a
         cross-range deadband (and ``range_to_go_m``) a reversal is also due when the cross-range the heading
         error would leave at the target is beyond it (the deadband narrowed by the sensed L/D ratio,
-        :func:`crossrange_deadband_m`)."""
+        :func:`crossrange_deadband_m`). Both deadbands narrow with the sensed lateral authority
+        (:func:`authority_scale`; NaN: not sensed, no narrowing)."""
         if self.sign is None:
             self.sign = -1.0 if heading_error > 0.0 else 1.0
             return self.sign, False
         if (self.reversals < self.params.lateral_reversals_max
                 and speed_mps >= self.params.lateral_reversal_min_speed_mps and self.sign * heading_error > 0.0
-                and self._outside(speed_mps, heading_error, range_to_go_m, lift_to_drag_ratio)):
+                and self._outside(speed_mps, heading_error, range_to_go_m, lift_to_drag_ratio, lateral_authority)):
             self.sign = -self.sign
             self.reversals += 1
             return self.sign, True

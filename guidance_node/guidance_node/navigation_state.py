@@ -13,7 +13,8 @@ class NavigationState(NamedTuple):
     Position and Earth-relative velocity come from the navigation solution (an ECI position and
     velocity turned into geodetic and Earth-relative terms); ``drag_mps2`` is the sensed drag
     acceleration (the accelerometer component along the air-relative velocity), ``lift_mps2`` the sensed
-    lift (the accelerometer component across it; NaN where a caller gives none);
+    lift (the accelerometer component across it; NaN where a caller gives none), ``lift_side_mps2`` its
+    horizontal part, positive right of the velocity (``L sin(bank)``; NaN where a caller gives none);
     ``dynamic_pressure_pa`` is ``rho(h) V^2 / 2`` with the navigated altitude in the US76 model
     (or from air data).
     """
@@ -28,6 +29,7 @@ class NavigationState(NamedTuple):
     drag_mps2: float
     dynamic_pressure_pa: float
     lift_mps2: float = math.nan
+    lift_side_mps2: float = math.nan
 
 
 def navigation_state_from_solution(solution, atmosphere) -> NavigationState:
@@ -48,4 +50,5 @@ def navigation_state_from_solution(solution, atmosphere) -> NavigationState:
         drag_mps2=solution.drag_mps2,
         dynamic_pressure_pa=0.5 * rho * solution.speed_mps * solution.speed_mps,
         lift_mps2=solution.lift_mps2,
+        lift_side_mps2=solution.lift_side_mps2,
     )

@@ -369,6 +369,26 @@ class GuidanceParameters(SplineProfileParameters):
         source="this project (eighth session); the Shuttle-style profile does not use it (0), the spline profile "
         "has its own (spline_lateral_crossrange_deadband_lift_gain)",
     )
+    lateral_authority_reference: float = describe(
+        0.0,
+        "below lateral_deadband_high_speed_mps both deadbands are scaled by a / this, within [0.4, 1], where a is "
+        "the sensed lateral authority |L sin(bank)| / L, low-pass filtered with lateral_authority_filter_time_s: "
+        "a vehicle that banks little to hold its drag turns slowly after a reversal, so it reverses at a smaller "
+        "error (0: off; the spline profile has its own, spline_lateral_authority_reference) [-]",
+        minimum=0.0,
+        maximum=1.0,
+        source="this project (issue 13, seventeenth session): off with the Shuttle-style profile, whose campaigns "
+        "were measured without it",
+    )
+    lateral_authority_filter_time_s: float = describe(
+        60.0,
+        "time constant of the sensed lateral authority |L sin(bank)| / L after pre-entry [s]",
+        minimum=0.0,
+        exclusive_minimum=True,
+        source="this project (seventeenth session): a sustained low bank, not a reversal's passage through wings "
+        "level (about 5 s at the bank rate limit) or a drag loop saturated at 0 deg for tens of seconds; at 20 s "
+        "such transients narrowed the deadbands of near-edge flights and cost them 2-4 km of range error",
+    )
 
     def check_rules(self):
         if not self.pre_entry_sweep_min_deg < self.pre_entry_sweep_max_deg:

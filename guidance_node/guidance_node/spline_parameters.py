@@ -145,6 +145,16 @@ class SplineProfileParameters(NodeParameters):
         "phase flattens the drag overshoots the profile by 1.8 m/s^2 (0.18 g against the mode's 0.15 g of "
         "margin): 2 of 133 flights of the seed-91 far_from_dynamic_pressure sweep ended 0.7-1 % over the load "
         "factor limit. 10 s: about the time the lift needs to turn a 2 deg dive at that drag")
+    spline_lateral_authority_reference: float = describe(
+        0.5, "with the spline profile, lateral_authority_reference (the deadbands narrowed below the high-speed "
+        "point for a vehicle that banks little) [-]", minimum=0.0, maximum=1.0,
+        source="this project (seventeenth session): the largest misses of the seed-91 sweeps (cases 170, 184, 51, "
+        "9.3-9.8 km sideways at 91-95 % of their bands) fly the far edge near the ceiling banking 4-20 deg at "
+        "3400-3700 m/s, reverse at 8.8-9 deg of heading error and cannot turn back: the heading error grows to "
+        "22-24 deg. Their sweeps' flown cases re-flown with their plans (seed 91; 0.5, filter 60 s): shallow 182 of "
+        "182, the largest miss 9.78 -> 7.60 km, p99 9.31 -> 4.80 km (170: 9.78 -> 4.34, 184: 9.48 -> 0.53); "
+        "far_from_heat_flux 182 of 182 (p99 3.68 both); far_from_ceiling 126 of 126 unchanged; the 1000-run "
+        "equidistant Monte Carlo 999 of 1000 both. 0.4 left case 170 at 9.78 km")
     spline_reachable_bank_deg: float = describe(
         0.0, "after the hand-over the upper limitation is capped by the reachable drag: the drag of a flight at this "
         "constant bank from the hand-over state until it meets the upper limitation (90: the control node's "

@@ -385,13 +385,15 @@ class SplineProfileLaw(ProfileLaw):
 
     def shared_parameters(self, params: GuidanceParameters) -> GuidanceParameters:
         """The shared logic with the spline's own end of pre-entry on a climb, cross-range deadband at high speed,
-        narrowing of it with the sensed L/D and corridor guard (their parameters' sources)."""
+        narrowing of it with the sensed L/D, corridor guard and deadbands narrowed by the lateral authority (their
+        parameters' sources)."""
         return replace(params, lateral_crossrange_deadband_high_speed_km=
                        params.spline_lateral_crossrange_deadband_high_speed_km,
                        lateral_crossrange_deadband_lift_gain=params.spline_lateral_crossrange_deadband_lift_gain,
                        pre_entry_climb_exit_flight_path_angle_deg=
                        params.spline_pre_entry_climb_exit_flight_path_angle_deg,
-                       corridor_guard_horizon_s=params.spline_corridor_guard_horizon_s)
+                       corridor_guard_horizon_s=params.spline_corridor_guard_horizon_s,
+                       lateral_authority_reference=params.spline_lateral_authority_reference)
 
     def ending_pre_entry_at_pull_out(self, params: GuidanceParameters) -> GuidanceParameters:
         return replace(super().ending_pre_entry_at_pull_out(params),

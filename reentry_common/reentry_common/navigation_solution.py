@@ -4,7 +4,9 @@ Built from the navigation topics only (ECEF position, body attitude, Earth-relat
 velocity in the body frame, specific force in the body frame), never from plant
 internals. The drag and lift accelerations are the components of the measured
 specific force along and across the air-relative velocity (the atmosphere is at
-rest in ECEF), as an entry guidance computes them from its accelerometers.
+rest in ECEF), as an entry guidance computes them from its accelerometers; the
+lift's horizontal part (right of the velocity) is ``L sin(bank)``, the lateral
+acceleration the bank gives.
 """
 from __future__ import annotations
 
@@ -31,6 +33,7 @@ class NavigationSolution:
     heading_rad: float
     drag_mps2: float  # measured: -(specific force . v_hat)
     lift_mps2: float  # measured: |specific force - drag part|
+    lift_side_mps2: float = math.nan  # measured: the lift's horizontal part, right of the velocity (L sin bank)
 
     @property
     def radius_m(self) -> float:
@@ -60,6 +63,10 @@ def navigation_solution_from_body(
     drag = -dot(f, v_hat)
     across = (f[0] + drag * v_hat[0], f[1] + drag * v_hat[1], f[2] + drag * v_hat[2])
     lift = math.sqrt(dot(across, across))
+    right = (down[1] * v_hat[2] - down[2] * v_hat[1], down[2] * v_hat[0] - down[0] * v_hat[2],
+             down[0] * v_hat[1] - down[1] * v_hat[0])  # down x v: horizontal, right of the velocity
+    norm = math.sqrt(dot(right, right))
+    side = dot(across, right) / norm if norm > 0.0 else math.nan
     return NavigationSolution(
         time_s=time_s,
         position_ecef_m=(x, y, z),
@@ -72,4 +79,5 @@ def navigation_solution_from_body(
         heading_rad=heading,
         drag_mps2=drag,
         lift_mps2=lift,
+        lift_side_mps2=side,
     )

@@ -7,6 +7,7 @@ import pytest
 
 from guidance_node.lateral import (
     LateralGuidance,
+    authority_scale,
     crossrange_at_target_m,
     crossrange_deadband_m,
     heading_deadband_rad,
@@ -121,3 +122,26 @@ def test_a_vehicle_with_less_lift_reverses_at_a_smaller_crossrange():
         lat = LateralGuidance(p)
         lat.update(5000.0, -err)  # first call: sign +1 (turning right); the error then goes positive
         assert lat.update(5000.0, err, 1_000_000.0, ratio)[1] is reverses
+
+
+@pytest.mark.parametrize("speed,authority,expected", [
+    (3000.0, 0.25, 0.5), (3000.0, 0.45, 0.9), (3000.0, 0.5, 1.0), (3000.0, 0.9, 1.0), (3000.0, 0.1, 0.4),
+    (3000.0, math.nan, 1.0), (4000.0, 0.1, 1.0), (6000.0, 0.1, 1.0)])
+def test_deadbands_narrow_with_the_sensed_lateral_authority_below_the_high_speed_point(speed, authority, expected):
+    """a / a_ref for a_ref = 0.5 within [0.4, 1] below 4000 m/s (0.25 -> 0.5, 0.45 -> 0.9, 0.1 -> 0.2 floored at
+    0.4); at and above the high-speed point, with no sensed authority (NaN) or with the reference 0, no change."""
+    p = replace(P, lateral_authority_reference=0.5)
+    assert authority_scale(speed, p, authority) == pytest.approx(expected)
+    assert authority_scale(speed, replace(p, lateral_authority_reference=0.0), authority) == 1.0
+
+
+def test_a_vehicle_banking_little_reverses_at_a_smaller_heading_error():
+    """At 3000 m/s the heading deadband is 8 deg (4 + 6 * 2/3); a 6 deg error, turning away, reverses with the
+    sensed lateral authority 0.25 (sin 14.5 deg, half the reference 0.5: a 4 deg deadband), not with 0.6 or none."""
+    p = replace(P, lateral_authority_reference=0.5, lateral_crossrange_deadband_high_speed_km=0.0)
+    assert math.degrees(heading_deadband_rad(3000.0, p)) == pytest.approx(8.0)
+    err = math.radians(6.0)
+    for authority, reverses in ((math.nan, False), (0.6, False), (0.25, True)):
+        lat = LateralGuidance(p)
+        lat.update(3000.0, -err)  # first call: sign +1 (turning right); the error then goes positive
+        assert lat.update(3000.0, err, None, 1.0, authority)[1] is reverses

@@ -32,6 +32,20 @@ def test_navigation_state_from_truth_topics_matches_the_flight_point(t, bank_deg
     assert nav.lift_mps2 == pytest.approx(fp.lift_mps2, rel=1e-9)
 
 
+@pytest.mark.parametrize("bank_deg,heading_deg,latitude_deg", [(0.0, 80.0, -3.0), (35.0, 80.0, -3.0),
+                                                               (-70.0, 200.0, 40.0), (120.0, 330.0, -25.0)])
+def test_sensed_side_lift_is_lift_times_sine_of_bank(bank_deg, heading_deg, latitude_deg):
+    """The lift's horizontal part from the truth topics is ``L sin(bank)`` of the plant (positive bank:
+    lift to the right of the velocity, the bank that turns the vehicle right), for any heading and latitude."""
+    dyn = EntryDynamics(load_vehicle())
+    r, v = eci_state_from_earth_relative(WGS84, 300.0, math.radians(latitude_deg), math.radians(20.0), 60e3,
+                                         5500.0, math.radians(-2.0), math.radians(heading_deg))
+    out = truth_outputs(dyn, 300.0, [*r, *v, 0.0], math.radians(bank_deg))
+    nav = navigation_solution_from_body(300.0, out.position_ecef_m, out.orientation_xyzw, out.velocity_body_mps,
+                                        out.specific_force_body_mps2)
+    assert nav.lift_side_mps2 == pytest.approx(out.flight.lift_mps2 * math.sin(math.radians(bank_deg)), abs=1e-9)
+
+
 def test_body_velocity_lies_in_the_symmetry_plane_below_the_nose():
     """No sideslip: v_body = V (cos a, 0, -sin a) in REP 103 body axes."""
     dyn = EntryDynamics(load_vehicle())
