@@ -71,13 +71,17 @@ def pre_entry_over(nav: NavigationState, params: GuidanceParameters) -> bool:
             and nav.drag_mps2 >= params.pre_entry_climb_exit_drag_mps2)
 
 
-def _low_pass(filtered: float, last_time_s: float | None, ratio: float, time_s: float, tau_s: float) -> float:
-    """A sensed-over-modelled ratio, kept within [1/1.3, 1.3], through a first-order filter of time constant
-    ``tau_s`` stepped from ``last_time_s`` (None: the first measurement starts the filter at it)."""
-    ratio = min(_RATIO_MAX, max(1.0 / _RATIO_MAX, ratio))
+def _first_order(filtered: float, last_time_s: float | None, value: float, time_s: float, tau_s: float) -> float:
+    """``value`` through a first-order filter of time constant ``tau_s`` stepped from ``last_time_s`` (None: the
+    first measurement starts the filter at it)."""
     if last_time_s is None:
-        return ratio
-    return filtered + (ratio - filtered) * min(1.0, max(0.0, time_s - last_time_s) / tau_s)
+        return value
+    return filtered + (value - filtered) * min(1.0, max(0.0, time_s - last_time_s) / tau_s)
+
+
+def _low_pass(filtered: float, last_time_s: float | None, ratio: float, time_s: float, tau_s: float) -> float:
+    """A sensed-over-modelled ratio, kept within [1/1.3, 1.3], through :func:`_first_order`."""
+    return _first_order(filtered, last_time_s, min(_RATIO_MAX, max(1.0 / _RATIO_MAX, ratio)), time_s, tau_s)
 
 
 def make_profile_law(params: GuidanceParameters, model: GuidanceModel, target: GuidanceTarget) -> ProfileLaw:
@@ -167,13 +171,9 @@ class EntryGuidance:
         lift, side = nav.lift_mps2, nav.lift_side_mps2
         if not (nav.drag_mps2 > _RATIO_MIN_DRAG_MPS2 and lift > 0.0 and math.isfinite(side)):
             return
-        a = min(1.0, abs(side) / lift)
-        last = self._authority_time_s
-        if last is None:
-            self.lateral_authority = a
-        else:
-            f = min(1.0, max(0.0, nav.time_s - last) / self.shared_params.lateral_authority_filter_time_s)
-            self.lateral_authority += (a - self.lateral_authority) * f
+        self.lateral_authority = _first_order(self.lateral_authority, self._authority_time_s,
+                                              min(1.0, abs(side) / lift), nav.time_s,
+                                              self.shared_params.lateral_authority_filter_time_s)
         self._authority_time_s = nav.time_s
 
     def _guarded(self, drag_ref: float, nav: NavigationState) -> float:

@@ -96,10 +96,10 @@ class LateralGuidance:
 
     def _outside(self, speed_mps: float, heading_error: float, range_to_go_m: float | None,
                  lift_to_drag_ratio: float, lateral_authority: float) -> bool:
-        scale = authority_scale(speed_mps, self.params, lateral_authority)
-        if abs(heading_error) > scale * heading_deadband_rad(speed_mps, self.params):
+        if abs(heading_error) > self.heading_deadband_rad(speed_mps, lateral_authority):
             return True
-        x = scale * crossrange_deadband_m(speed_mps, self.params, lift_to_drag_ratio)
+        x = authority_scale(speed_mps, self.params, lateral_authority) * crossrange_deadband_m(
+            speed_mps, self.params, lift_to_drag_ratio)
         return range_to_go_m is not None and x > 0.0 and abs(crossrange_at_target_m(range_to_go_m, heading_error)) > x
 
     def update(self, speed_mps: float, heading_error: float, range_to_go_m: float | None = None,
