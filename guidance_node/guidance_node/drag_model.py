@@ -183,8 +183,7 @@ def rotating_earth_ceiling_drag_mps2(
     drag = math.nan
     k = drag_model._k
     for _ in range(iterations):
-        r = earth.equatorial_radius_m + h
-        g = earth.mu_m3ps2 / (r * r)
+        r, g = earth.spherical_gravity(h)
         g_eff = rotating_earth_effective_gravity_mps2(g, speed_mps, r, eastward_factor, latitude_rad, w)
         _, cl, cd = drag_model.coefficients(speed_mps, h)
         drag = equilibrium_glide_ceiling_drag_mps2(g_eff, speed_mps, r, cl / cd)

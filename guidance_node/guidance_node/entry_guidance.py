@@ -182,8 +182,7 @@ class EntryGuidance:
         horizon = p.corridor_guard_horizon_s
         if horizon <= 0.0:
             return drag_ref
-        r = WGS84.equatorial_radius_m + nav.altitude_m
-        gravity = WGS84.mu_m3ps2 / (r * r)
+        _, gravity = WGS84.spherical_gravity(nav.altitude_m)
         rate = drag_rate_mps3(nav.drag_mps2, nav.speed_mps, nav.flight_path_angle_rad,
                               scale_height_m(self.model.drag_model.atmosphere, nav.altitude_m), gravity)
         speed_ahead = nav.speed_mps + speed_rate_mps2(nav.drag_mps2, nav.flight_path_angle_rad, gravity) * horizon

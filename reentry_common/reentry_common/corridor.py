@@ -114,8 +114,7 @@ def compute_corridor(
         h = 60_000.0
         drag = math.nan
         for _ in range(_FIXED_POINT_ITERATIONS):
-            r = earth.equatorial_radius_m + h
-            g = earth.mu_m3ps2 / (r * r)
+            r, g = earth.spherical_gravity(h)
             _, cl, cd = vehicle.aero_coefficients(v / atm(h).speed_of_sound_mps)
             drag = equilibrium_glide_ceiling_drag_mps2(g, v, r, cl / cd)
             if drag <= 0.0:  # faster than circular: no ceiling

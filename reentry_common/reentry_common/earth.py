@@ -68,6 +68,12 @@ class EarthModel:
         f = self.flattening
         return f * (2.0 - f)
 
+    def spherical_gravity(self, altitude_m: float) -> tuple[float, float]:
+        """(``r = a + h``, the point-mass gravity ``mu / r^2`` there): the spherical Earth of the guidance's
+        and the corridor's models (the plant flies J2, :func:`gravity_eci`)."""
+        r = self.equatorial_radius_m + altitude_m
+        return r, self.mu_m3ps2 / (r * r)
+
 
 WGS84 = EarthModel()
 """WGS84 (NIMA TR8350.2): GM, a, 1/f, J2 = -sqrt(5) * C20 and the rotation rate."""

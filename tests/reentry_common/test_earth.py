@@ -47,6 +47,21 @@ def test_gravity_is_point_mass_without_j2():
     assert math.sqrt(sum(c * c for c in g)) == pytest.approx(earth.mu_m3ps2 / r**2, rel=1e-14)
 
 
+
+@pytest.mark.parametrize("altitude_m,expected", [(0.0, 9.79829), (60e3, 9.61651), (120e3, 9.43974)])
+def test_spherical_gravity_is_the_point_mass_field_at_the_equatorial_radius_plus_altitude(altitude_m, expected):
+    """GM / (a + h)^2 with WGS84's GM and a, by hand: 9.79829 m/s^2 at sea level (WGS84's normal gravity at the
+    equator, 9.78033, is this less the centrifugal 0.03392 and plus 1.5 J2 of it, 0.01591), 9.61651 at 60 km, 9.43974
+    at 120 km; the same field as ``gravity_eci`` with J2 = 0 at that radius."""
+    from dataclasses import replace
+
+    r, g = WGS84.spherical_gravity(altitude_m)
+    assert r == WGS84.equatorial_radius_m + altitude_m
+    assert g == pytest.approx(expected, abs=1e-5)
+    field = gravity_eci(replace(WGS84, j2=0.0), r, 0.0, 0.0)
+    assert g == pytest.approx(-field[0], rel=1e-14)
+
+
 @pytest.mark.parametrize(
     "lat_deg,lon_deg,h_m",
     [(0.0, 0.0, 0.0), (-4.48, 173.48, 120e3), (45.0, -120.0, 26e3), (89.9, 10.0, 80e3), (-60.0, 300.0, -100.0)],
