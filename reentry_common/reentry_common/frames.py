@@ -28,6 +28,7 @@ __all__ = [
     "body_axes",
     "body_quaternion_xyzw",
     "quaternion_from_axes",
+    "cross",
     "rotate",
     "rotate_inverse",
 ]
@@ -55,7 +56,8 @@ def _unit(v: Vector) -> tuple[float, float, float]:
     return v[0] / n, v[1] / n, v[2] / n
 
 
-def _cross(a: Vector, b: Vector) -> tuple[float, float, float]:
+def cross(a: Vector, b: Vector) -> tuple[float, float, float]:
+    """``a x b``."""
     return a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]
 
 
@@ -68,13 +70,13 @@ def body_axes(velocity_dir: Vector, up_dir: Vector, alpha_rad: float, bank_rad: 
     up = up_dir
     d = up[0] * v[0] + up[1] * v[1] + up[2] * v[2]
     l0 = _unit((up[0] - d * v[0], up[1] - d * v[1], up[2] - d * v[2]))
-    right = _cross(v, l0)
+    right = cross(v, l0)
     cb, sb = math.cos(bank_rad), math.sin(bank_rad)
     lift = tuple(cb * l0[i] + sb * right[i] for i in range(3))
     ca, sa = math.cos(alpha_rad), math.sin(alpha_rad)
     x_b = tuple(ca * v[i] + sa * lift[i] for i in range(3))
     z_b = tuple(-sa * v[i] + ca * lift[i] for i in range(3))
-    return x_b, _cross(z_b, x_b), z_b
+    return x_b, cross(z_b, x_b), z_b
 
 
 def quaternion_from_axes(x_b: Vector, y_b: Vector, z_b: Vector) -> tuple[float, float, float, float]:
@@ -105,9 +107,9 @@ def rotate(q_xyzw: Sequence[float], v: Vector) -> tuple[float, float, float]:
     """Rotate ``v`` by the unit quaternion: v' = v + 2w (u x v) + 2 u x (u x v)."""
     u = q_xyzw[0:3]
     w = q_xyzw[3]
-    t = _cross(u, v)
+    t = cross(u, v)
     t = (2.0 * t[0], 2.0 * t[1], 2.0 * t[2])
-    c = _cross(u, t)
+    c = cross(u, t)
     return v[0] + w * t[0] + c[0], v[1] + w * t[1] + c[1], v[2] + w * t[2] + c[2]
 
 

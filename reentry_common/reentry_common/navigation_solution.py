@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from typing import Sequence
 
 from .earth import WGS84, EarthModel, geodetic_latitude_altitude, ned_basis
-from .frames import rotate
+from .frames import cross, rotate
 
 __all__ = ["NavigationSolution", "navigation_solution_from_body"]
 
@@ -63,8 +63,7 @@ def navigation_solution_from_body(
     drag = -dot(f, v_hat)
     across = (f[0] + drag * v_hat[0], f[1] + drag * v_hat[1], f[2] + drag * v_hat[2])
     lift = math.sqrt(dot(across, across))
-    right = (down[1] * v_hat[2] - down[2] * v_hat[1], down[2] * v_hat[0] - down[0] * v_hat[2],
-             down[0] * v_hat[1] - down[1] * v_hat[0])  # down x v: horizontal, right of the velocity
+    right = cross(down, v_hat)  # horizontal, right of the velocity
     norm = math.sqrt(dot(right, right))
     side = dot(across, right) / norm if norm > 0.0 else math.nan
     return NavigationSolution(
