@@ -42,6 +42,7 @@ import bisect
 import math
 import weakref
 from dataclasses import dataclass, replace
+from typing import NamedTuple
 
 import numpy as np
 
@@ -138,6 +139,18 @@ class _NodeFourEnergy:
         out = (self._e0 + G0 * h, G0 * dh / d4)
         self._last = (d4, out)
         return out
+
+
+class _SeenSamples(NamedTuple):
+    """The limit samples a fixed correction direction ``u`` moves (``B u`` not zero), ascending in speed."""
+
+    u: np.ndarray  # kept: the cache is keyed by its id
+    index: list[int]  # their indices among the limit samples
+    rows: np.ndarray  # their basis rows
+    rate: np.ndarray  # B u
+    lower: np.ndarray  # the limitations there
+    upper: np.ndarray
+    up: np.ndarray  # B u > 0
 
 
 _PRE_FLIGHT: "weakref.WeakKeyDictionary[DragModel, dict]" = weakref.WeakKeyDictionary()
@@ -258,6 +271,7 @@ class SplineProfileLaw(ProfileLaw):
         self.limits = self.limits.capped_above(v, d)
         if self.limit_v is not None:  # the samples and their rows are kept (only node 14 moved): new values
             self.limit_upper = self.limits.upper_at(self.limit_v)
+        self._seen = {}
 
     def _set_speeds(self, v: np.ndarray) -> None:
         """New node speeds: the basis and the quadrature; the limit samples (corridor grid and nodes, V4 to V14)
@@ -272,6 +286,7 @@ class SplineProfileLaw(ProfileLaw):
         kept = self.basis.same_below_node_11(previous) and v[13] <= previous.speeds[13]
         self.quadrature = RangeQuadrature(self.basis, self.quadrature if kept else None)
         self._directions: dict = {}
+        self._seen: dict[int, _SeenSamples] = {}  # per fixed direction (:meth:`_bounds`)
         if self.heat_load_check:  # C(V) times the weights on the fixed quadrature points
             q, self._heat_partial = self.quadrature, None
             self._heat_cw = (np.interp(q.points, self.model.corridor.velocity_mps, self._heat_c) * q.weights).ravel()
@@ -302,6 +317,7 @@ class SplineProfileLaw(ProfileLaw):
             return
         self.limit_rows[done:] = self.basis.rows_ascending(self.limit_v[done:])
         self._limit_rows_done = self.limit_v.size
+        self._seen = {}
 
     def _snapshot(self) -> SplineProfile:
         drags = self.d.tolist()
@@ -418,13 +434,12 @@ class SplineProfileLaw(ProfileLaw):
         if self._range_memo is not None and self._range_memo[0] == key:
             return self._range_memo[1]
         speed = min(speed, self.speeds[13])
-        per, grad = self.quadrature.ranges(d, speed, part)
+        per, grad = self.quadrature.ranges(d, speed, part)  # per: 10 intervals and a slot for the transition
         r_t, dr_t = self._transition_range(d[3])
         grad[3] += dr_t
-        per_t = np.empty(per.size + 1)
-        per_t[:-1] = per
-        per_t[-1] = r_t
-        result = (float(per.sum() + r_t), per_t, grad)
+        r = float(per.sum()) + r_t
+        per[10] = r_t
+        result = (r, per, grad)
         self._range_memo = (key, result)
         return result
 
@@ -445,7 +460,9 @@ class SplineProfileLaw(ProfileLaw):
         k = self.quadrature.interval_of(min(speed, self.speeds[13]))
         key = (phase, k)
         if key not in self._directions:  # they depend on the node speeds only (reset with them)
-            self._directions[key] = self._groups(phase, k)
+            groups = self._directions[key] = self._groups(phase, k)
+            for u, _ in groups:  # fixed from now on: _bounds keeps the samples each moves
+                u.setflags(write=False)
         return self._directions[key]
 
     def _groups(self, phase: Phase, k: int) -> list[tuple[np.ndarray, tuple[int, ...]]]:
@@ -475,14 +492,21 @@ class SplineProfileLaw(ProfileLaw):
         (:meth:`_fill_limit_rows`)."""
         self._fill_limit_rows(u)
         m = bisect.bisect_right(self._limit_v_list, speed)
-        rows = self.limit_rows[:m]
-        dd = rows @ self.d
-        b = rows @ u
-        seen = np.abs(b) > 1e-9
-        b = b[seen]
-        lo = np.minimum(self.limit_lower[:m][seen] - dd[seen], 0.0) / b  # the shift to the lower limitation,
-        hi = np.maximum(self.limit_upper[:m][seen] - dd[seen], 0.0) / b  # the upper one (signed as b)
-        up = b > 0.0
+        if u.flags.writeable:  # a direction of this step only (the translation's, the move toward a limitation)
+            rows = self.limit_rows[:m]
+            dd = rows @ self.d
+            b = rows @ u
+            seen = np.abs(b) > 1e-9
+            b, dd = b[seen], dd[seen]
+            lower, upper, up = self.limit_lower[:m][seen], self.limit_upper[:m][seen], b > 0.0
+        else:  # a fixed one (a phase's parameters, the straight line's shift): the samples it moves, kept
+            s = self._seen.get(id(u))
+            if s is None or s.u is not u:
+                s = self._seen[id(u)] = self._samples_seen_by(u)
+            n = bisect.bisect_left(s.index, m)  # those below the speed
+            dd, b, lower, upper, up = s.rows[:n] @ self.d, s.rate[:n], s.lower[:n], s.upper[:n], s.up[:n]
+        lo = np.minimum(lower - dd, 0.0) / b  # the shift to the lower limitation,
+        hi = np.maximum(upper - dd, 0.0) / b  # the upper one (signed as b)
         d_max = float(_MIN(np.where(up, hi, lo), initial=math.inf))
         d_min = float(_MAX(np.where(up, lo, hi), initial=-math.inf))
         # Nodes 11-14 keep the drag non-decreasing as the speed falls (node k >= node k + 1): a drop would ask the
@@ -498,6 +522,14 @@ class SplineProfileLaw(ProfileLaw):
         if u[3] > 0.0:
             d_min = max(d_min, min(0.0, (self.node4_floor - self.d[3]) / u[3]))
         return d_min, d_max
+
+    def _samples_seen_by(self, u: np.ndarray) -> "_SeenSamples":
+        """The limit samples whose basis row sees the fixed direction u (:meth:`_bounds`), with what a bound needs
+        of them; kept until the samples, their rows or the limitations change (:meth:`_fill_limit_rows`)."""
+        b = self.limit_rows @ u
+        i = np.flatnonzero(np.abs(b) > 1e-9)
+        b = b[i]
+        return _SeenSamples(u, i.tolist(), self.limit_rows[i], b, self.limit_lower[i], self.limit_upper[i], b > 0.0)
 
     def _correct_groups(self, groups, speed: float, range_to_go: float, gain: float, err_max: float,
                         step_max: float) -> None:
@@ -640,7 +672,8 @@ class SplineProfileLaw(ProfileLaw):
                                         t.energy_jpkg, self.c, grid_v, self._heat_c), 0.0
         speed = min(speed, self.speeds[13])
         q = self.quadrature
-        k, _, rows_p = q.partial(speed)
+        part = q.partial(speed)
+        k, rows_p = part.k, part.rows
         n = k * rows_p.shape[0]
         q_s, dq_s = spline_heat_load(self._heat_cw[:n], q._rows_flat[:n] @ d)
         if self._heat_partial is None or self._heat_partial[0] != speed:
@@ -676,6 +709,7 @@ class SplineProfileLaw(ProfileLaw):
         self.heat_load_predicted = flown + q
 
     _heat_load_direction = direction({n: 1.0 for n in range(4, 15)})
+    _heat_load_direction.setflags(write=False)
 
     def _slope_max(self, speed: float) -> float:
         p = self.params

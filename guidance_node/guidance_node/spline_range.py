@@ -26,13 +26,15 @@ from __future__ import annotations
 
 import bisect
 import math
+from typing import NamedTuple
 
 import numpy as np
 from scipy.linalg.lapack import dgtsv as _gtsv
 
 from .spline_geometry import NODE_COUNT
 
-__all__ = ["SplineBasis", "RangeAlong", "RangeQuadrature", "straight_line_spline", "transition_range_and_derivative"]
+__all__ = ["PartialInterval", "SplineBasis", "RangeAlong", "RangeQuadrature", "straight_line_spline",
+           "transition_range_and_derivative"]
 
 _GL_POINTS = 8
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(_GL_POINTS)
@@ -252,9 +254,9 @@ class RangeQuadrature:
         """Index (0-9) of the interval holding ``speed`` (clamped to the spline's speeds)."""
         return min(max(bisect.bisect_left(self._nodes, speed) - 1, 0), 9)
 
-    def partial(self, speed: float) -> tuple[int, np.ndarray, np.ndarray]:
-        """(interval k, v*w, basis rows) of the points on [V_k, speed] of the current interval (the last
-        speed's kept: the guidance asks for it several times a step)."""
+    def partial(self, speed: float) -> "PartialInterval":
+        """The quadrature below ``speed``: the points on [V_k, speed] of its interval k, and the block of every
+        point below the speed (the last speed's kept: the guidance asks for it several times a step)."""
         if self._partial is not None and self._partial[0] == speed:
             return self._partial[1]
         k = self.interval_of(speed)
@@ -262,7 +264,9 @@ class RangeQuadrature:
         hi = min(max(speed, lo), self._nodes[10])
         half = 0.5 * (hi - lo)
         pts = 0.5 * (lo + hi) + half * _GL_X
-        out = (k, pts * half * _GL_W, self.basis.rows_ascending(pts))
+        vw, rows, n = pts * half * _GL_W, self.basis.rows_ascending(pts), k * _GL_POINTS
+        out = PartialInterval(k, vw, rows, np.concatenate((self._vw_flat[:n], vw)),
+                              np.concatenate((self._rows_flat[:n], rows)))
         self._partial = (speed, out, (pts, half * _GL_W))
         return out
 
@@ -271,29 +275,36 @@ class RangeQuadrature:
         self.partial(speed)
         return self._partial[2]
 
-    def along(self, d: np.ndarray, u: np.ndarray, speed: float, part=None) -> "RangeAlong":
+    def along(self, d: np.ndarray, u: np.ndarray, speed: float, part: "PartialInterval | None" = None) -> "RangeAlong":
         """The range below ``speed`` of the profiles ``d + s u`` as a function of s (:class:`RangeAlong`)."""
-        k, vw_p, rows_p = self.partial(speed) if part is None else part
-        n = k * _GL_POINTS
-        rows = np.concatenate((self._rows_flat[:n], rows_p))
-        return RangeAlong(np.concatenate((self._vw_flat[:n], vw_p)), rows @ d, rows @ u)
+        part = self.partial(speed) if part is None else part
+        return RangeAlong(part.block_vw, part.block_rows @ d, part.block_rows @ u)
 
-    def ranges(self, d: np.ndarray, speed: float, part=None) -> tuple[np.ndarray, np.ndarray]:
-        """Range of each interval of the 10 below ``speed`` (0 above it) and dR/dd of their sum.
+    def ranges(self, d: np.ndarray, speed: float,
+               part: "PartialInterval | None" = None) -> tuple[np.ndarray, np.ndarray]:
+        """Range of each interval of the 10 below ``speed`` (0 above it; an 11th slot, 0, for the caller's
+        transition) and dR/dd of their sum, in one pass over the block of points below the speed.
 
         ``part``: a :meth:`partial` of this speed, to reuse within a step.
         """
-        k, vw_p, rows_p = self.partial(speed) if part is None else part
-        per = np.zeros(10)
-        n = k * _GL_POINTS
-        inv = 1.0 / (self._rows_flat[:n] @ d)  # (k n,)
-        f = self._vw_flat[:n] * inv
-        per[:k] = f.reshape(k, _GL_POINTS).sum(axis=1)
-        invp = 1.0 / (rows_p @ d)
-        fp = vw_p * invp
-        per[k] = fp.sum()
-        grad = -((f * inv) @ self._rows_flat[:n]) - (fp * invp) @ rows_p
-        return per, grad
+        part = self.partial(speed) if part is None else part
+        inv = 1.0 / (part.block_rows @ d)
+        f = part.block_vw * inv
+        per = np.zeros(11)
+        per[:part.k + 1] = f.reshape(part.k + 1, _GL_POINTS).sum(axis=1)
+        return per, -((f * inv) @ part.block_rows)
+
+
+class PartialInterval(NamedTuple):
+    """:meth:`RangeQuadrature.partial`: interval k holds the speed; ``vw`` and ``rows`` are v*w and the basis rows
+    of its points on [V_k, speed]; the blocks are those of every point below the speed (the k intervals under it,
+    then these), one matrix for the range, its gradient and :class:`RangeAlong`."""
+
+    k: int
+    vw: np.ndarray
+    rows: np.ndarray
+    block_vw: np.ndarray
+    block_rows: np.ndarray
 
 
 class RangeAlong:
