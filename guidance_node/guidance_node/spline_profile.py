@@ -144,7 +144,7 @@ class _NodeFourEnergy:
 class _SeenSamples(NamedTuple):
     """The limit samples a fixed correction direction ``u`` moves (``B u`` not zero), ascending in speed."""
 
-    u: np.ndarray  # kept: the cache is keyed by its id
+    u: np.ndarray  # kept: the cache is keyed by its id (a deep copy of the law has other ids: found again)
     index: list[int]  # their indices among the limit samples
     rows: np.ndarray  # their basis rows
     rate: np.ndarray  # B u
@@ -460,9 +460,7 @@ class SplineProfileLaw(ProfileLaw):
         k = self.quadrature.interval_of(min(speed, self.speeds[13]))
         key = (phase, k)
         if key not in self._directions:  # they depend on the node speeds only (reset with them)
-            groups = self._directions[key] = self._groups(phase, k)
-            for u, _ in groups:  # fixed from now on: _bounds keeps the samples each moves
-                u.setflags(write=False)
+            self._directions[key] = self._groups(phase, k)
         return self._directions[key]
 
     def _groups(self, phase: Phase, k: int) -> list[tuple[np.ndarray, tuple[int, ...]]]:
@@ -480,7 +478,7 @@ class SplineProfileLaw(ProfileLaw):
             return [(s13, (0, 1, 2)), (direction({11: 1.0}), (6,)), (direction({10: 1.0}), (6,))]
         return [(direction({4 + i: 1.0}), (i,)) for i in range(min(k, 5) + 1)]
 
-    def _bounds(self, u: np.ndarray, speed: float) -> tuple[float, float]:
+    def _bounds(self, u: np.ndarray, speed: float, keep: bool = False) -> tuple[float, float]:
         """Range of the shift along u keeping the profile to be flown (V4 to V) within the limitations
         (eqs. 96-97 on every limit sample, not only the segment ends) and nodes 11-14 in order. A sample
         already outside (the limitations move with the speed grid), or a pair out of order, may only be brought
@@ -489,17 +487,20 @@ class SplineProfileLaw(ProfileLaw):
         A sample whose basis row does not see u (``rows @ u`` zero) bounds nothing, and each row's product
         is its own: the heat-flux-peak rows the handover leaves pending (zero) are such samples for a u that
         moves none of nodes 11-14, so they are filled in only before the first u that does
-        (:meth:`_fill_limit_rows`)."""
+        (:meth:`_fill_limit_rows`).
+
+        ``keep``: u is one of the phases' fixed directions (:meth:`groups`, the heat-load check's), used again in
+        later steps: the samples it moves are kept (:meth:`_samples_seen_by`) instead of found each time."""
         self._fill_limit_rows(u)
         m = bisect.bisect_right(self._limit_v_list, speed)
-        if u.flags.writeable:  # a direction of this step only (the translation's, the move toward a limitation)
+        if not keep:  # a direction of this step only (the translation's, the move toward a limitation)
             rows = self.limit_rows[:m]
             dd = rows @ self.d
             b = rows @ u
             seen = np.abs(b) > 1e-9
             b, dd = b[seen], dd[seen]
             lower, upper, up = self.limit_lower[:m][seen], self.limit_upper[:m][seen], b > 0.0
-        else:  # a fixed one (a phase's parameters, the straight line's shift): the samples it moves, kept
+        else:  # a fixed one: the samples it moves, kept
             s = self._seen.get(id(u))
             if s is None or s.u is not u:
                 s = self._seen[id(u)] = self._samples_seen_by(u)
@@ -542,7 +543,7 @@ class SplineProfileLaw(ProfileLaw):
             per_list = per.tolist()
             share = sum(per_list[i] for i in intervals) / r  # numpy's sum of under 8 terms: in order
             dr = share * gain * clamp(range_to_go - r, -err_max, err_max)
-            lo, hi = self._bounds(u, speed)
+            lo, hi = self._bounds(u, speed, keep=True)
             wanted = clamp(dr / sens, -step_max, step_max)
             step = clamp(wanted, lo, hi)
             if step != 0.0:
@@ -696,7 +697,7 @@ class SplineProfileLaw(ProfileLaw):
             u = self._heat_load_direction
             row = self.basis.row(min(speed, self.speeds[13]))  # the profile at the vehicle's speed, too
             room = max(float(self.limits.upper_at(speed) - row @ self.d), 0.0) / max(float(row @ u), 1e-9)
-            hi = max(min(self._bounds(u, speed)[1], room), 0.0)
+            hi = max(min(self._bounds(u, speed, keep=True)[1], room), 0.0)
             base, shift = self.d, 0.0
             for _ in range(_HEAT_LOAD_ITERATIONS):
                 shift = clamp(shift + (target - flown - q) / dq, 0.0, hi)
@@ -709,7 +710,6 @@ class SplineProfileLaw(ProfileLaw):
         self.heat_load_predicted = flown + q
 
     _heat_load_direction = direction({n: 1.0 for n in range(4, 15)})
-    _heat_load_direction.setflags(write=False)
 
     def _slope_max(self, speed: float) -> float:
         p = self.params

@@ -13,6 +13,7 @@ from scipy.integrate import quad
 from scipy.interpolate import CubicSpline
 
 from guidance_node.entry_guidance import GuidanceTarget, build_guidance_model
+from guidance_node.navigation_state import NavigationState
 from guidance_node.parameters import GuidanceParameters
 from guidance_node.spline_parameters import SPLINE_MODES
 from guidance_node.spline_profile import initial_spline_profile
@@ -240,6 +241,49 @@ def test_kept_rows_after_moving_node_14_equal_rows_built_afresh(model):
     for lo, hi in ((v[3] - 50.0, v[3]), (v[3], v[4]), (v[8], v[9]), (v[9], v[10]), (v[10], v[12]), (v[3], v[13])):
         x = np.linspace(lo, hi, 9)
         assert np.array_equal(fresh.rows_ascending(x), fresh.rows(x))
+
+
+def test_bounds_of_a_kept_direction_equal_the_bounds_found_afresh_and_hold_the_limitations(model, monkeypatch):
+    """The bounds of a phase's fixed direction from its kept samples (``keep=True``, the samples it moves found
+    once) equal those found from every sample, at speeds across the profile, before and after the profile, the limit
+    rows or the limitations change (the handover's node-14 move, a correction, a deep copy of the law, the upper
+    limitation capped by a reachable drag); and the profile
+    shifted to either bound stays within the limitations on every sample below the speed (1e-9 m/s^2)."""
+    import copy
+
+    from guidance_node import spline_profile
+    from guidance_node.spline_profile import direction
+
+    law = law_for(model)
+    law._fill_limit_rows()
+    dirs = [direction({n: 1.0 for n in range(4, 11)}), direction({11: 1.0}), direction({5: 1.0}),
+            direction({4: 1.0, 5: 1.0, 6: 1.0, 7: 1.0, 8: 0.6, 9: 0.3}), direction({n: 1.0 for n in range(4, 15)})]
+
+    def check(law):
+        v = law.speeds
+        for speed in (v[13], 0.5 * (v[10] + v[13]), v[10] - 1.0, 0.5 * (v[5] + v[6]), v[3] + 5.0):
+            for u in dirs:
+                lo, hi = law._bounds(u, speed, keep=True)
+                assert (lo, hi) == law._bounds(u, speed)
+                below = law.limit_v <= speed
+                for shift in (lo, hi):
+                    if math.isfinite(shift):
+                        drag = law.limit_rows[below] @ (law.d + shift * u)
+                        assert np.all(drag >= np.minimum(law.limit_lower[below], law.limit_rows[below] @ law.d) - 1e-9)
+                        assert np.all(drag <= np.maximum(law.limit_upper[below], law.limit_rows[below] @ law.d) + 1e-9)
+
+    check(law)
+    law._start_at(7300.0, 1.4)  # the heat-flux-peak rows change: filled by the first bound of a u that needs them
+    check(law)
+    law.d = law.d + 0.3 * dirs[0]
+    check(law)
+    check(copy.deepcopy(law))
+    upper = law.limit_upper.copy()
+    curve = np.linspace(law.speeds[13], law.speeds[9], 50)  # a reachable drag 20 % under the upper limitation
+    monkeypatch.setattr(spline_profile, "reachable_drag", lambda *a: (curve, 0.8 * law.limits.upper_at(curve)))
+    law._cap_at_reachable_drag(NavigationState(0.0, 0.0, 0.0, 65_000.0, 7300.0, -0.02, 1.5, 1.4, 480.0))
+    assert np.any(law.limit_upper < upper)  # the cap lowered the upper limitation: new bounds
+    check(law)
 
 
 @pytest.mark.parametrize("mode, range_to_go_km, heat_flux_peak_only, straight_line_moved", [
