@@ -144,7 +144,6 @@ class _NodeFourEnergy:
 class _SeenSamples(NamedTuple):
     """The limit samples a fixed correction direction ``u`` moves (``B u`` not zero), ascending in speed."""
 
-    u: np.ndarray  # kept: the cache is keyed by its id (a deep copy of the law has other ids: found again)
     index: list[int]  # their indices among the limit samples
     rows: np.ndarray  # their basis rows
     rate: np.ndarray  # B u
@@ -286,7 +285,7 @@ class SplineProfileLaw(ProfileLaw):
         kept = self.basis.same_below_node_11(previous) and v[13] <= previous.speeds[13]
         self.quadrature = RangeQuadrature(self.basis, self.quadrature if kept else None)
         self._directions: dict = {}
-        self._seen: dict[int, _SeenSamples] = {}  # per fixed direction (:meth:`_bounds`)
+        self._seen: dict[bytes, _SeenSamples] = {}  # per fixed direction (:meth:`_bounds`)
         if self.heat_load_check:  # C(V) times the weights on the fixed quadrature points
             q, self._heat_partial = self.quadrature, None
             self._heat_cw = (np.interp(q.points, self.model.corridor.velocity_mps, self._heat_c) * q.weights).ravel()
@@ -501,9 +500,10 @@ class SplineProfileLaw(ProfileLaw):
             b, dd = b[seen], dd[seen]
             lower, upper, up = self.limit_lower[:m][seen], self.limit_upper[:m][seen], b > 0.0
         else:  # a fixed one: the samples it moves, kept
-            s = self._seen.get(id(u))
-            if s is None or s.u is not u:
-                s = self._seen[id(u)] = self._samples_seen_by(u)
+            key = u.tobytes()  # by value: a deep copy of the law (the plan's candidate flights) finds them too
+            s = self._seen.get(key)
+            if s is None:
+                s = self._seen[key] = self._samples_seen_by(u)
             n = bisect.bisect_left(s.index, m)  # those below the speed
             dd, b, lower, upper, up = s.rows[:n] @ self.d, s.rate[:n], s.lower[:n], s.upper[:n], s.up[:n]
         lo = np.minimum(lower - dd, 0.0) / b  # the shift to the lower limitation,
@@ -530,7 +530,7 @@ class SplineProfileLaw(ProfileLaw):
         b = self.limit_rows @ u
         i = np.flatnonzero(np.abs(b) > 1e-9)
         b = b[i]
-        return _SeenSamples(u, i.tolist(), self.limit_rows[i], b, self.limit_lower[i], self.limit_upper[i], b > 0.0)
+        return _SeenSamples(i.tolist(), self.limit_rows[i], b, self.limit_lower[i], self.limit_upper[i], b > 0.0)
 
     def _correct_groups(self, groups, speed: float, range_to_go: float, gain: float, err_max: float,
                         step_max: float) -> None:
