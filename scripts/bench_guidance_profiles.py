@@ -11,7 +11,8 @@ builds the profile during pre-entry).
 
 ``--warm N`` adds the same steps warm: each repeated on N copies of its guidance state (``copy.deepcopy`` before
 the step), the least and the median over the copies; the difference to the flight's number is what running once,
-with cold caches, costs a step.
+with cold caches, costs a step. It also runs the handover in the flight on two copies in a row: the first pays
+for the caches, the second does not.
 
 Usage: .venv/bin/python scripts/bench_guidance_profiles.py [--scenario S] [--repeat N] [--modes m1,m2] [--warm N]
 Issue 12's targets: a spline guidance step <= 0.5 ms, a whole direct-mode flight <= 0.5 s.
@@ -85,10 +86,18 @@ def measure_warm(scenario: Path, overrides: dict, copies: int) -> dict:
     original = EntryGuidance.update
     count = iter(range(len(phases)))
 
+    in_flight: list[float] = []
+
     def grab(self, nav):
         i = next(count)
         if i in wanted:
             states[wanted[i]] = (copy.deepcopy(self), nav)
+        if i == handover:  # twice in a row on copies, in the flight: the first pays for cold caches
+            first, second = copy.deepcopy(self), copy.deepcopy(self)
+            for g in (first, second):
+                t0 = time.perf_counter()
+                original(g, nav)
+                in_flight.append(time.perf_counter() - t0)
         return original(self, nav)
 
     EntryGuidance.update = grab
@@ -105,6 +114,7 @@ def measure_warm(scenario: Path, overrides: dict, copies: int) -> dict:
             g.update(nav)
             times.append(time.perf_counter() - t0)
         out[name] = (1e3 * min(times), 1e3 * statistics.median(times))
+    out["handover_in_flight"] = (1e3 * in_flight[0], 1e3 * in_flight[1])
     return out
 
 
@@ -128,6 +138,8 @@ def main(argv=None) -> int:
             print(f"{'':28s} warm ({args.warm} copies, least/median): " + ", ".join(
                 f"{k} {lo:.3f}/{med:.3f} ms" for k, (lo, med) in (("build", w["build"]), ("handover", w["handover"]),
                                                                   ("the step 50 after it", w["step"]))))
+            print(f"{'':28s} handover in the flight on two copies in a row: first {w['handover_in_flight'][0]:.3f} ms, "
+                  f"second {w['handover_in_flight'][1]:.3f} ms")
     return 0
 
 
