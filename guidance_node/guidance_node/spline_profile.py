@@ -526,7 +526,8 @@ class SplineProfileLaw(ProfileLaw):
 
     def _samples_seen_by(self, u: np.ndarray) -> "_SeenSamples":
         """The limit samples whose basis row sees the fixed direction u (:meth:`_bounds`), with what a bound needs
-        of them; kept until the samples, their rows or the limitations change (:meth:`_fill_limit_rows`)."""
+        of them; kept until the samples, their rows or the limitations change (new node speeds, rows filled, the
+        upper limitation capped: :meth:`_set_speeds`, :meth:`_fill_limit_rows`, :meth:`_cap_at_reachable_drag`)."""
         b = self.limit_rows @ u
         i = np.flatnonzero(np.abs(b) > 1e-9)
         b = b[i]
