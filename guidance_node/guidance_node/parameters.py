@@ -48,6 +48,7 @@ class GuidanceParameters(SplineProfileParameters):
     Range correction (thesis 3.5)
         range_error_gain: fraction of the range error corrected per step (the thesis: 1).
         heat_rate_switch_margin_mps: the CD phase starts at V2 + this (thesis L1832, 300 m/s).
+        heat_rate_handover_drag_rise_per_mps: the reference's rise from the drag at the handover, per m/s.
         heat_rate_c1_step_max_mps2: |dC1| per step (thesis L1849: 0.4).
         constant_drag_recentre_step_mps2: in the heat-rate phase, D0 returns toward its initial
             mid-corridor value by at most this per step (not in the thesis; see the correction law).
@@ -277,6 +278,13 @@ class GuidanceParameters(SplineProfileParameters):
     )
     heat_rate_switch_margin_mps: float = describe(
         300.0, "the constant-drag phase starts at V2 + this speed [m/s]", minimum=0.0, source='thesis L1832'
+    )
+    heat_rate_handover_drag_rise_per_mps: float = describe(
+        0.03,
+        "from the handover, the drag reference rises from the sensed drag by at most this per m/s of speed lost, "
+        "then follows the profile (0: off) [(m/s^2)/(m/s)]",
+        minimum=0.0,
+        source="the footprint's steep-profile rise limit (0.03; thesis L2333-L2344); docs/guidance_control.md",
     )
     heat_rate_c1_step_max_mps2: float = describe(
         0.4,

@@ -20,6 +20,12 @@ the heat-rate correction is repeated without its per-step C1 limit until the pre
 to go (issue 13's "first profile from the range to go"): the initial mid-corridor profile is 800-1600 km
 off at the end of pre-entry whatever the bank, and the flight no longer starts by absorbing that over
 its first 4-6 steps. The pre-entry sweep's score, the initial profile's error there, is unchanged.
+From the handover the flown reference is ``min(curve, D_ho + k (V_ho - V))``, the sensed drag at the handover
+rising by ``k = heat_rate_handover_drag_rise_per_mps`` per m/s of speed lost (the footprint's steep-profile rise
+limit): a steep entry (-2 deg at the handover, high-latitude north- and southward flights) drags up fast by
+itself, and a curve 2-3 m/s^2 above the sensed drag held the bank down until the drag passed it, too late: the
+pull-out peaked over the heat-flux limit at every pre-entry bank (issue 13, the band's near edge). The correction
+and the range prediction keep the curve; the ramp meets it within ~100 m/s of the handover.
 The profile's curves:
 :mod:`guidance_node.reference_profile`; its ranges: :mod:`guidance_node.range_prediction`; its
 bounds: :mod:`guidance_node.profile_bounds`.
@@ -62,6 +68,7 @@ class ShuttleProfileLaw(ProfileLaw):
         self.initial_profile: ReferenceProfile | None = None
         self._e3_cache: tuple[float, float] | None = None
         self._solved_at_handover = False
+        self._handover: tuple[float, float] | None = None  # (speed, sensed drag) at the first closed-loop step
 
     # --- the interface ---------------------------------------------------------------------
     def build(self, nav: NavigationState) -> None:
@@ -90,6 +97,8 @@ class ShuttleProfileLaw(ProfileLaw):
                 transition_slope=clamp(slope, p.transition_slope_min, self._slope_max(profile, speed)))
         elif phase != Phase.TRANSITION:
             profile = self._with_transition_through_d0(profile)
+        if previous == Phase.PRE_ENTRY and phase != Phase.PRE_ENTRY:
+            self._handover = (speed, nav.drag_mps2)
         self.profile = profile
 
     def predict_range(self, speed: float, energy: float) -> float:
@@ -113,9 +122,15 @@ class ShuttleProfileLaw(ProfileLaw):
         # Heat-rate and constant-drag phases fly the same curve: Q(V) above the junction V2, D0
         # below it, continuous at V2 (Q(V2) = D0). The constant-drag phase starts at V2 + 300 m/s
         # (the corrected term changes from C1 to D0 there), not the reference.
-        if speed > profile.heat_rate_junction_speed_mps:
-            return profile.heat_rate_drag_mps2(speed)
-        return profile.constant_drag_mps2
+        drag = profile.heat_rate_drag_mps2(speed) if speed > profile.heat_rate_junction_speed_mps \
+            else profile.constant_drag_mps2
+        rise = self.params.heat_rate_handover_drag_rise_per_mps
+        if rise > 0.0 and self._handover is not None:
+            # A steep handover: the drag climbs fast by itself; a reference far above it holds the bank down
+            # until the drag passes it, too late to pull out under the heat-flux limit.
+            v_ho, d_ho = self._handover
+            drag = min(drag, d_ho + rise * max(0.0, v_ho - speed))
+        return drag
 
     def set_terminal_drag(self, drag_mps2: float) -> None:
         self.profile = self.profile.replace(terminal=self.profile.terminal.with_drag(drag_mps2))

@@ -179,3 +179,29 @@ def test_the_aim_offset_moves_the_longitudinal_aim_and_nothing_else(model, profi
     assert plain.predicted_range_m == pytest.approx(to_go, abs=500.0)
     assert aimed.predicted_range_m == pytest.approx(to_go - 30_000.0, abs=500.0)
     assert (aimed.heading_error_rad, aimed.bank_sign) == (plain.heading_error_rad, plain.bank_sign)
+
+
+def test_after_the_handover_the_reference_rises_from_the_sensed_drag_at_most_the_set_rate(model):
+    """A steep handover (heat_rate_handover_drag_rise_per_mps): the first closed-loop step's reference is the
+    sensed drag there, not the profile's curve above it (which held the bank down until the drag passed it), and
+    after it the reference rises by the set rate per m/s of speed lost until the curve is lower; the profile (its
+    C1, D0, the range it predicts) is the one flown with the rise off."""
+    rise = GuidanceParameters().heat_rate_handover_drag_rise_per_mps
+    assert rise == pytest.approx(0.03)  # the footprint's steep-profile rise limit
+    bearing = initial_bearing_rad(*EIP, TARGET.latitude_rad, TARGET.longitude_rad)
+    lat, lon = destination_point(*EIP, bearing, 3_000_000.0)  # a near target: the curve high at the handover
+    heading = math.degrees(initial_bearing_rad(lat, lon, TARGET.latitude_rad, TARGET.longitude_rad))
+    on, off = (EntryGuidance(GuidanceParameters(heat_rate_handover_drag_rise_per_mps=r), model, TARGET)
+               for r in (rise, 0.0))
+    steps = [(7300.0, 78e3, 600.0, 0.5), (7290.0, 77e3, 700.0, 1.0), (7270.0, 76e3, 800.0, 1.0),
+             (7200.0, 75e3, 900.0, 1.0)]
+    for g in (on, off):
+        g.update(nav(7434.85, 120e3, 1.0, lat=lat, lon=lon, heading=heading))
+    for i, (v, h, q, d) in enumerate(steps):
+        out_on, out_off = (g.update(nav(v, h, q, lat=lat, lon=lon, heading=heading, drag=d)) for g in (on, off))
+        assert out_on.profile == out_off.profile and out_on.predicted_range_m == out_off.predicted_range_m
+        curve = out_off.drag_reference_mps2
+        assert out_on.drag_reference_mps2 == pytest.approx(min(curve, 0.5 + rise * (7300.0 - v)), abs=1e-12)
+        if i < 3:
+            assert out_on.drag_reference_mps2 < curve - 0.2  # the ramp, below the curve
+    assert out_on.drag_reference_mps2 == curve  # 100 m/s after the handover: back on the curve

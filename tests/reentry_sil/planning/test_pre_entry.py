@@ -96,11 +96,11 @@ def test_with_no_aim_flown_to_the_spec_the_least_miss_inside_the_corridor_is_kep
 
 
 def test_a_near_edge_target_flown_long_is_flown_to_the_spec_with_its_aim_offset(repo):
-    """IXV, Shuttle-style profile, a target 4650 km away (150 km inside the physical near edge, 4496 km), planned as
+    """IXV, Shuttle-style profile, a target 4600 km away (104 km inside the physical near edge, 4496 km), planned as
     the band search plans it (no corner flights): the ground flight without an offset ends more than 10 km long (out
     of the spec); the plan's offset, flown, ends within the search's 5 km tolerance, to the spec, and is the flight
     the plan carries, to the bit."""
-    setup = aimed_at(FlightSetup.from_files(repo / "scenarios" / "ixv_nominal.yaml"), 4650.0)
+    setup = aimed_at(FlightSetup.from_files(repo / "scenarios" / "ixv_nominal.yaml"), 4600.0)
     plan = pre_entry.plan_pre_entry_bank(setup, robust=False)
     plain = closed_loop_terminal(setup, fly_closed_loop(setup, pre_entry_bank_rad=plan.bank_rad))
     assert plain["errors"]["range_km"] > 10.0 and not plain["meets_spec"]
