@@ -1,4 +1,6 @@
-"""Shared by the tests that start processes: an environment tag to find them again in /proc."""
+"""Shared by the tests that start processes: an environment tag to find them again in /proc; and the steep
+high-latitude entry of the Shuttle-style steep-handover and footprint tests."""
+import math
 import os
 import time
 import uuid
@@ -60,3 +62,26 @@ class ProcessTag:
 def process_tag():
     """Makes a new :class:`ProcessTag`: ``process_tag()``, ``process_tag("b-")``."""
     return ProcessTag
+
+
+STEEP_ENTRY_EIP = {"altitude_m": 120000.0, "latitude_deg": 78.758, "longitude_deg": -142.990, "velocity_mps": 7457.3,
+                   "flight_path_angle_deg": -1.056, "heading_deg": 126.118}
+_STEEP_ENTRY_TOWARD_DEG = (38.763, -96.803)  # the sweep case's target, 4898 km away
+
+
+@pytest.fixture(scope="session")
+def steep_entry_scenario(tmp_path_factory):
+    """A scenario file: the eighteenth session's seed-131 sweep case 150, a southward entry from 78.8 deg N that
+    steepens to -2 deg of flight-path angle in pre-entry whatever its bank, aimed 4300 km along its great circle
+    (near its band's near edge)."""
+    import yaml
+
+    from reentry_common.earth import destination_point, initial_bearing_rad
+
+    lat0, lon0 = math.radians(STEEP_ENTRY_EIP["latitude_deg"]), math.radians(STEEP_ENTRY_EIP["longitude_deg"])
+    bearing = initial_bearing_rad(lat0, lon0, *map(math.radians, _STEEP_ENTRY_TOWARD_DEG))
+    lat, lon = destination_point(lat0, lon0, bearing, 4_300_000.0)
+    path = tmp_path_factory.mktemp("steep") / "steep_entry.yaml"
+    path.write_text(yaml.safe_dump({"name": "steep_entry", "eip": STEEP_ENTRY_EIP, "target": {
+        "latitude_deg": math.degrees(lat), "longitude_deg": math.degrees(lon), "altitude_m": 26000.0, "mach": 1.5}}))
+    return path

@@ -7,7 +7,12 @@ flight controller (PID, rate limiter) and the flight lateral logic, with no rang
   ``min(heat flux, dynamic pressure, load factor) - upper_margin``, entered with the thesis'
   70 deg pre-entry bank. A steep entry can overshoot the profile in its pull-out and exceed a
   limit; then the margin widens by 2 m/s^2 at a time (at most 5 times) to the first flight inside
-  the corridor, so the near edge is a flight the vehicle can make within its limits.
+  the corridor, so the near edge is a flight the vehicle can make within its limits. Where every margin
+  at 70 deg is over a limit (an entry that steepens to -2 deg in pre-entry, high-latitude north- and
+  southward flights), the pre-entry bank comes down by 10 deg at a time (to the shallow flight's least
+  bank) and the margins are flown again: the first flight inside the corridor is the near edge, usually
+  hundreds of km shorter (its gentler pull-out lets it follow a higher profile). None: the 70 deg flight
+  at the widest margin, over the limit, as before.
   Where the limit rises steeply as speed falls (the heat-flux branch), the
   profile's rise is limited to ``max_drag_rise`` per m/s of speed, which joins the
   heat-flux branch to the load-factor plateau from below: the thesis' "plateau" smoothing of the
@@ -63,6 +68,7 @@ class FootprintSettings:
 
 _STEEP_TRIES = 6  # steep boundary flights: the profile's margin, then this many wider ones at most
 _STEEP_MARGIN_STEP_MPS2 = 2.0  # the widening of the steep profile's margin per try
+_STEEP_BANK_STEP_DEG = 10.0  # the steep pre-entry bank's step down when every margin leaves its flight over a limit
 
 
 def footprint_settings_for(guidance_params) -> FootprintSettings:
@@ -212,6 +218,15 @@ def _flight(name, scenario, points, stop, bank_rad) -> BoundaryFlight:
     return BoundaryFlight(name, math.degrees(bank_rad), rng / 1000.0, stop, last, corridor_peaks(points), points)
 
 
+def _steep_banks_deg(settings: FootprintSettings) -> list[float]:
+    """The steep flight's pre-entry banks: the thesis' first, then down by ``_STEEP_BANK_STEP_DEG`` to the shallow
+    flight's least bank."""
+    banks = [settings.steep_pre_entry_bank_deg]
+    while banks[-1] - _STEEP_BANK_STEP_DEG >= settings.shallow_bank_min_deg - 1e-9:
+        banks.append(banks[-1] - _STEEP_BANK_STEP_DEG)
+    return banks
+
+
 def compute_footprint(setup: FlightSetup, settings: FootprintSettings | None = None) -> Footprint:
     """Fly the steep and shallow boundary profiles (on the ground's view of the run); return the range band.
 
@@ -226,14 +241,22 @@ def compute_footprint(setup: FlightSetup, settings: FootprintSettings | None = N
     term = terminal_point(model.drag_model, model.corridor, t.mach, t.altitude_m,
                           float(np.max(model.corridor.pressure_load_drag_mps2)))
 
-    steep_bank = math.radians(settings.steep_pre_entry_bank_deg)
     v3 = gp.constant_drag_end_speed_mps
     limits = setup.guidance_vehicle.limits
-    for i in range(_STEEP_TRIES):  # the least margin below the upper limit whose flight stays inside the corridor
-        steep_settings = replace(settings, upper_margin_mps2=settings.upper_margin_mps2 + i * _STEEP_MARGIN_STEP_MPS2)
-        pts, stop = fly_profile(setup, steep_profile(model, term, steep_settings, v3), steep_bank)
-        steep = _flight("steep", scenario, pts, stop, steep_bank)
-        if not describe_limits_exceeded(steep.peaks, limits):
+    steep = None
+    for bank_deg in _steep_banks_deg(settings):  # the thesis' bank, then smaller ones while every margin is over
+        steep_bank = math.radians(bank_deg)
+        for i in range(_STEEP_TRIES):  # the least margin below the upper limit whose flight stays in the corridor
+            steep_settings = replace(settings,
+                                     upper_margin_mps2=settings.upper_margin_mps2 + i * _STEEP_MARGIN_STEP_MPS2)
+            pts, stop = fly_profile(setup, steep_profile(model, term, steep_settings, v3), steep_bank)
+            flight = _flight("steep", scenario, pts, stop, steep_bank)
+            inside = not describe_limits_exceeded(flight.peaks, limits)
+            if inside:
+                break
+        if steep is None or inside:
+            steep = flight  # none inside the limits: the thesis' bank at the widest margin
+        if inside:
             break
 
     shallow_ref = shallow_profile(model, term, settings, v3)

@@ -1,36 +1,14 @@
 """The Shuttle-style profile's steep handover (guidance_node.heat_rate_handover_drag_rise_per_mps): a high-latitude
-southward entry (the eighteenth session's sweep of seed 131, case 150) steepens to -2 deg of flight-path angle in
+southward entry (tests/reentry_sil/conftest.py: the seed-131 sweep case 150) steepens to -2 deg of flight-path angle in
 pre-entry whatever its bank. Aimed 4300 km away, near its band's near edge, the profile's curve at the handover
 is ~2 m/s^2 above the sensed drag; the drag loop holds the bank down until the drag passes it, and the pull-out
 peaks over the vehicle's heat-flux limit (1 MW/m^2, vehicle data) at every pre-entry bank. With the reference
 rising from the sensed drag at 0.03 m/s^2 per m/s, the drag loop rolls wings-level at the handover and the same
 flight stays under the limit and meets the spec."""
-import math
-
-import pytest
-import yaml
-
-from reentry_common.earth import destination_point, initial_bearing_rad
 from reentry_sil.reports.report import build_report
 from reentry_sil.runs.direct_loop import fly_closed_loop
 from reentry_sil.runs.mission import prepare_mission
 from reentry_sim_node.plant_builder import plant_settings
-
-EIP = {"altitude_m": 120000.0, "latitude_deg": 78.758, "longitude_deg": -142.990, "velocity_mps": 7457.3,
-       "flight_path_angle_deg": -1.056, "heading_deg": 126.118}
-TOWARD_DEG = (38.763, -96.803)  # the sweep case's target, 4898 km away
-RANGE_M = 4_300_000.0
-
-
-@pytest.fixture(scope="module")
-def scenario(tmp_path_factory):
-    lat0, lon0 = math.radians(EIP["latitude_deg"]), math.radians(EIP["longitude_deg"])
-    bearing = initial_bearing_rad(lat0, lon0, *map(math.radians, TOWARD_DEG))
-    lat, lon = destination_point(lat0, lon0, bearing, RANGE_M)
-    path = tmp_path_factory.mktemp("steep") / "steep_handover.yaml"
-    path.write_text(yaml.safe_dump({"name": "steep_handover", "eip": EIP, "target": {
-        "latitude_deg": math.degrees(lat), "longitude_deg": math.degrees(lon), "altitude_m": 26000.0, "mach": 1.5}}))
-    return path
 
 
 def _terminal(scenario, rise: float) -> dict:
@@ -42,13 +20,13 @@ def _terminal(scenario, rise: float) -> dict:
                         n.control.bank_rate_limit_deg_s)["terminal"]
 
 
-def test_the_rising_reference_pulls_a_steep_handover_out_under_the_heat_flux_limit(scenario):
-    terminal = _terminal(scenario, 0.03)
+def test_the_rising_reference_pulls_a_steep_handover_out_under_the_heat_flux_limit(steep_entry_scenario):
+    terminal = _terminal(steep_entry_scenario, 0.03)
     assert terminal["peaks"]["heat_flux_wpm2"] < 1.0e6
     assert terminal["meets_spec"], terminal["errors"]
 
 
-def test_with_the_profile_curve_from_the_handover_the_same_flight_exceeds_it(scenario):
-    terminal = _terminal(scenario, 0.0)
+def test_with_the_profile_curve_from_the_handover_the_same_flight_exceeds_it(steep_entry_scenario):
+    terminal = _terminal(steep_entry_scenario, 0.0)
     assert terminal["peaks"]["heat_flux_wpm2"] > 1.01e6
     assert terminal["limits_exceeded"] == ["heat_flux_wpm2"]
