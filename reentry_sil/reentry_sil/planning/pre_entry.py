@@ -42,6 +42,14 @@ range error is kept (the first flight's, 0, among them if it met the spec); none
 within the corridor limits. A flight within the tolerance flies no offset (every nominal flight: they end within
 1-2 km).
 
+**The band search's rule as a fallback** (``run``, Monte Carlo and sweep cases): the corner rule weighs the banks by
+their flights without an aim offset. Where none meets the spec it keeps the least miss, and that bank's profile can
+rest on its short-range bounds, so no aim moves it (the seed-131 sweep's case 267, a Shuttle-style target 50 km
+beyond its band's near edge: 58 deg, 16.4 km long at every aim from 17 to 200 km), while the cheaper rule, which the
+band search flew to the spec at that edge, keeps another (70 deg: 38 km long without an aim, 1.3 km with 28 km).
+So a robust plan whose flight misses the spec is planned again by the cheaper rule, kept if that one's flight meets
+it: a target the band search accepted is flown with a plan that met the spec on the ground.
+
 The plan carries the ground flight it kept (:attr:`PreEntryPlan.flight`, the kept bank at the kept offset), so a
 caller that wants that flight's outcome (the band search) does not fly it again.
 
@@ -140,6 +148,16 @@ def plan_pre_entry_bank(setup: FlightSetup, aim: bool = True, robust: bool = Tru
     (``aim``) the aim offset (module docstring). Flown on the ground's view of the run
     (:meth:`FlightSetup.on_the_ground`), with no aim offset."""
     setup = setup.on_the_ground().with_parameters(guidance=replace(setup.nodes.guidance, range_aim_offset_km=0.0))
+    plan = _planned(setup, aim, robust)
+    if aim and robust and not plan.flight.meets_spec:  # the band search's rule, which accepted the target
+        cheap = _planned(setup, aim, robust=False)
+        if cheap.flight.meets_spec:
+            return cheap
+    return plan
+
+
+def _planned(setup: FlightSetup, aim: bool, robust: bool) -> PreEntryPlan:
+    """:func:`plan_pre_entry_bank` by one rule, on a ground setup with no aim offset."""
     plan, unflown = _bank_plan(setup, robust)
     if not aim:
         return plan

@@ -6,6 +6,7 @@ from dataclasses import replace
 from types import SimpleNamespace
 
 import pytest
+import yaml
 
 import reentry_sil.planning.pre_entry as pre_entry
 from reentry_sil.planning.guidance_band import aimed_at
@@ -145,3 +146,22 @@ def test_the_corner_flights_keep_the_bank_that_stays_in_reach_of_a_lofted_vehicl
     for plan, worse in ((gentle, lambda km: km > 100.0), (robust, lambda km: km < 10.0)):
         t = closed_loop_terminal(long_corner, fly_closed_loop(long_corner, pre_entry_bank_rad=plan.bank_rad))
         assert worse(t["errors"]["miss_distance_km"]), math.degrees(plan.bank_rad)
+
+
+def test_a_robust_plan_that_misses_falls_back_on_the_band_searchs_rule(tmp_path):
+    """A Shuttle-style target 50 km beyond its band's near edge (the seed-131 sweep's case 267, eastward, 4107 km):
+    no bank's ground flight meets the spec without an aim, and the corner rule's least miss (58 deg) rests on its
+    short-range bounds, so every aim leaves it 16 km long; the band search's rule (the tie rule and its aim offset),
+    which accepted the target, flies it to the spec, and the robust plan keeps that."""
+    scenario = tmp_path / "near_edge.yaml"
+    scenario.write_text(yaml.safe_dump({"name": "near_edge", "eip": {
+        "altitude_m": 120000.0, "latitude_deg": -9.469279, "longitude_deg": -83.376226, "velocity_mps": 7415.07,
+        "flight_path_angle_deg": -1.22178}, "target": {"latitude_deg": 0.854581, "longitude_deg": -47.801058,
+                                                       "altitude_m": 26000.0, "mach": 1.5}}))
+    setup = FlightSetup.from_files(scenario)
+    cheap = pre_entry.plan_pre_entry_bank(setup, robust=False)
+    assert cheap.flight.meets_spec
+    corner_rule = pre_entry._planned(setup.on_the_ground(), aim=True, robust=True)
+    assert not corner_rule.flight.meets_spec and corner_rule.bank_rad != cheap.bank_rad
+    plan = pre_entry.plan_pre_entry_bank(setup)
+    assert plan == cheap and plan.flight.meets_spec
