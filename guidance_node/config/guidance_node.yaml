@@ -65,7 +65,7 @@ guidance_node:
     transition_slope_max: 2.0e-05                            # upper bound of the transition slope c [1/m] (> 0)
     range_error_gain: 1.0                                    # fraction of the range error corrected per step [-] (in (0, 1])
     heat_rate_switch_margin_mps: 300.0                       # the constant-drag phase starts at V2 + this speed [m/s] (>= 0)
-    heat_rate_handover_drag_rise_per_mps: 0.03               # from the handover, the drag reference rises from the sensed drag by at most this per m/s of speed lost, then follows the profile (0: off) [(m/s^2)/(m/s)] (>= 0)
+    heat_rate_handover_drag_rise_per_mps: 0.03               # Shuttle-style profile: from the handover, the drag reference rises from the sensed drag by at most this per m/s of speed lost, then follows the profile (0: off) [(m/s^2)/(m/s)] (>= 0)
     heat_rate_c1_step_max_mps2: 0.4                          # largest change of C1 per step in the heat-rate phase [m/s^2] (> 0)
     constant_drag_recentre_step_mps2: 0.05                   # in the heat-rate phase, D0 returns toward its initial mid-corridor value by at most this per step [m/s^2] (> 0)
     constant_drag_step_max_mps2: 0.005                       # largest change of D0 per step in the constant-drag phase [m/s^2] (> 0)

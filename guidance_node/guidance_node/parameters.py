@@ -281,8 +281,8 @@ class GuidanceParameters(SplineProfileParameters):
     )
     heat_rate_handover_drag_rise_per_mps: float = describe(
         0.03,
-        "from the handover, the drag reference rises from the sensed drag by at most this per m/s of speed lost, "
-        "then follows the profile (0: off) [(m/s^2)/(m/s)]",
+        "Shuttle-style profile: from the handover, the drag reference rises from the sensed drag by at most this "
+        "per m/s of speed lost, then follows the profile (0: off) [(m/s^2)/(m/s)]",
         minimum=0.0,
         source="the footprint's steep-profile rise limit (0.03; thesis L2333-L2344); docs/guidance_control.md",
     )

@@ -11,8 +11,8 @@ flight controller (PID, rate limiter) and the flight lateral logic, with no rang
   at 70 deg is over a limit (an entry that steepens to -2 deg in pre-entry, high-latitude north- and
   southward flights), the pre-entry bank comes down by 10 deg at a time (to the shallow flight's least
   bank) and the margins are flown again: the first flight inside the corridor is the near edge, usually
-  hundreds of km shorter (its gentler pull-out lets it follow a higher profile). None: the 70 deg flight
-  at the widest margin, over the limit, as before.
+  hundreds of km shorter (its gentler pull-out lets it follow a higher profile). None: the first bank's
+  flight at the widest margin, over the limit, as before.
   Where the limit rises steeply as speed falls (the heat-flux branch), the
   profile's rise is limited to ``max_drag_rise`` per m/s of speed, which joins the
   heat-flux branch to the load-factor plateau from below: the thesis' "plateau" smoothing of the
