@@ -227,6 +227,28 @@ def _steep_banks_deg(settings: FootprintSettings) -> list[float]:
     return banks
 
 
+def _boundary_terminal(setup: FlightSetup) -> TerminalPoint:
+    """The terminal point as the guidance sees it (its thesis check may move the altitude)."""
+    model, t = setup.model, setup.scenario.target
+    return terminal_point(model.drag_model, model.corridor, t.mach, t.altitude_m,
+                          float(np.max(model.corridor.pressure_load_drag_mps2)))
+
+
+def _steep_flight(setup: FlightSetup, settings: FootprintSettings, term: TerminalPoint,
+                  bank_deg: float) -> tuple[BoundaryFlight, bool]:
+    """The steep flight at a pre-entry bank of ``bank_deg``: the least margin below the upper limit whose flight stays
+    inside the corridor, and True; none does: the widest margin's, and False."""
+    bank = math.radians(bank_deg)
+    v3 = setup.nodes.guidance.constant_drag_end_speed_mps
+    for i in range(_STEEP_TRIES):
+        margin = replace(settings, upper_margin_mps2=settings.upper_margin_mps2 + i * _STEEP_MARGIN_STEP_MPS2)
+        pts, stop = fly_profile(setup, steep_profile(setup.model, term, margin, v3), bank)
+        flight = _flight("steep", setup.scenario, pts, stop, bank)
+        if not describe_limits_exceeded(flight.peaks, setup.guidance_vehicle.limits):
+            return flight, True
+    return flight, False
+
+
 def compute_footprint(setup: FlightSetup, settings: FootprintSettings | None = None) -> Footprint:
     """Fly the steep and shallow boundary profiles (on the ground's view of the run); return the range band.
 
@@ -236,28 +258,18 @@ def compute_footprint(setup: FlightSetup, settings: FootprintSettings | None = N
         settings = footprint_settings_for(setup.nodes.guidance)
     model, scenario = setup.model, setup.scenario
     gp = setup.nodes.guidance
-    t = scenario.target
-    # The terminal point as the guidance sees it (its thesis check may move the altitude).
-    term = terminal_point(model.drag_model, model.corridor, t.mach, t.altitude_m,
-                          float(np.max(model.corridor.pressure_load_drag_mps2)))
+    term = _boundary_terminal(setup)
 
     v3 = gp.constant_drag_end_speed_mps
     limits = setup.guidance_vehicle.limits
-    steep = None
-    for bank_deg in _steep_banks_deg(settings):  # the thesis' bank, then smaller ones while every margin is over
-        steep_bank = math.radians(bank_deg)
-        for i in range(_STEEP_TRIES):  # the least margin below the upper limit whose flight stays in the corridor
-            steep_settings = replace(settings,
-                                     upper_margin_mps2=settings.upper_margin_mps2 + i * _STEEP_MARGIN_STEP_MPS2)
-            pts, stop = fly_profile(setup, steep_profile(model, term, steep_settings, v3), steep_bank)
-            flight = _flight("steep", scenario, pts, stop, steep_bank)
-            inside = not describe_limits_exceeded(flight.peaks, limits)
+    banks = _steep_banks_deg(settings)
+    steep, inside = _steep_flight(setup, settings, term, banks[0])
+    if not inside:  # every margin over a limit: the first smaller bank inside the corridor (none: the thesis' bank)
+        for bank_deg in banks[1:]:
+            flight, inside = _steep_flight(setup, settings, term, bank_deg)
             if inside:
+                steep = flight
                 break
-        if steep is None or inside:
-            steep = flight  # none inside the limits: the thesis' bank at the widest margin
-        if inside:
-            break
 
     shallow_ref = shallow_profile(model, term, settings, v3)
     n = int(round((settings.shallow_bank_max_deg - settings.shallow_bank_min_deg) / settings.shallow_bank_step_deg))

@@ -1,12 +1,7 @@
 """The footprint's steep (minimum-range) flight: a flight the vehicle makes within its corridor limits (the vehicle
 data's heat flux, dynamic pressure and load factor), at the thesis' 70 deg pre-entry bank where it can."""
-import math
-from dataclasses import replace
-
-import numpy as np
 import pytest
 
-from guidance_node.reference_profile import terminal_point
 from reentry_sil.planning import footprint
 from reentry_sil.reports.report import describe_limits_exceeded
 from reentry_sil.runs.direct_loop import FlightSetup
@@ -25,21 +20,15 @@ def test_the_ixv_steep_flight_keeps_the_thesis_bank(repo):
 
 def test_a_steep_entry_over_a_limit_at_70_deg_takes_a_smaller_bank_inside_the_corridor(steep_entry_scenario):
     """The high-latitude southward entry: at 70 deg every margin of the steep profile (2 to 12 m/s^2 below the
-    upper limit) pulls out over the heat-flux limit (the widest, flown here, too: 1.02 MW/m^2); the footprint's
+    upper limit) pulls out over the heat-flux limit (all flown here; the widest 1.02 MW/m^2); the footprint's
     steep flight then comes from a smaller bank, inside every limit, and is shorter than the 70 deg one: the
     lower bank pulls out gentler and follows a higher profile (until the nineteenth session the near edge was that
     70 deg flight over the limit, 4276 km against 3621 km at 30 deg)."""
     setup = FlightSetup.from_files(steep_entry_scenario).on_the_ground()
     limits = setup.guidance_vehicle.limits
     settings = footprint.footprint_settings_for(setup.nodes.guidance)
-    model, t = setup.model, setup.scenario.target
-    term = terminal_point(model.drag_model, model.corridor, t.mach, t.altitude_m,
-                          float(np.max(model.corridor.pressure_load_drag_mps2)))
-    widest = replace(settings, upper_margin_mps2=settings.upper_margin_mps2 + 5 * footprint._STEEP_MARGIN_STEP_MPS2)
-    ref = footprint.steep_profile(model, term, widest, setup.nodes.guidance.constant_drag_end_speed_mps)
-    pts, stop = footprint.fly_profile(setup, ref, math.radians(70.0))
-    at_70 = footprint._flight("steep", setup.scenario, pts, stop, math.radians(70.0))
-    assert at_70.peaks["heat_flux_wpm2"] > limits.heat_flux_wpm2
+    at_70, inside = footprint._steep_flight(setup, settings, footprint._boundary_terminal(setup), 70.0)
+    assert not inside and at_70.peaks["heat_flux_wpm2"] > limits.heat_flux_wpm2
     fp = footprint.compute_footprint(setup)
     assert fp.steep.pre_entry_bank_deg < 70.0 and fp.steep.stop_reason == "mach_trigger"
     assert _inside(fp.steep, limits), fp.steep.peaks

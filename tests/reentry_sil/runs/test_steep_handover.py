@@ -5,19 +5,14 @@ is ~2 m/s^2 above the sensed drag; the drag loop holds the bank down until the d
 peaks over the vehicle's heat-flux limit (1 MW/m^2, vehicle data) at every pre-entry bank. With the reference
 rising from the sensed drag at 0.03 m/s^2 per m/s, the drag loop rolls wings-level at the handover and the same
 flight stays under the limit and meets the spec."""
-from reentry_sil.reports.report import build_report
-from reentry_sil.runs.direct_loop import fly_closed_loop
-from reentry_sil.runs.mission import prepare_mission
-from reentry_sim_node.plant_builder import plant_settings
+from reentry_sil.reports.report import closed_loop_terminal
+from reentry_sil.runs.direct_loop import FlightSetup, fly_closed_loop
 
 
 def _terminal(scenario, rise: float) -> dict:
     guidance = {"pre_entry_bank_deg": 10.0, "heat_rate_handover_drag_rise_per_mps": rise}
-    setup = prepare_mission(scenario, None, {"guidance_node": guidance}, check_footprint=False)
-    r = fly_closed_loop(setup.flight)
-    n = setup.flight.nodes
-    return build_report(setup.scenario, setup.vehicle, plant_settings(n.plant), r.points, r.stop_reason, {}, 0.0,
-                        n.control.bank_rate_limit_deg_s)["terminal"]
+    setup = FlightSetup.from_files(scenario, None, {"guidance_node": guidance})
+    return closed_loop_terminal(setup, fly_closed_loop(setup))
 
 
 def test_the_rising_reference_pulls_a_steep_handover_out_under_the_heat_flux_limit(steep_entry_scenario):
