@@ -77,6 +77,9 @@ _NODE4_FLOOR = 1.001  # node 4 stays above the terminal drag by this factor (c >
 _SPEED_KEYS = tuple(f"node_{i + 1:02d}_speed_mps" for i in range(NODE_COUNT))
 _DRAG_KEYS = tuple(f"node_{i + 1:02d}_drag_mps2" for i in range(NODE_COUNT) if i not in (1, 2))  # 2-3: energy law
 _MIN, _MAX = np.minimum.reduce, np.maximum.reduce
+_FMIN, _FMAX = np.fmin.reduce, np.fmax.reduce  # NaN-skipping
+_SUM = np.add.reduce  # ndarray.sum without its Python-level wrapper
+_GAP_MAX, _GAP_MIN = np.array([[0.0], [math.inf]]), np.array([[-math.inf], [0.0]])  # lower gap <= 0, upper >= 0
 _TRANSLATION_TOLERANCE_M = 50.0  # the handover translation stops this close to the range to go
 _HEAT_LOAD_ITERATIONS = 6  # Newton steps of the heat-load translation (converges in 2-3)
 _HEAT_LOAD_TOLERANCE = 1e-4  # of the limit
@@ -147,9 +150,7 @@ class _SeenSamples(NamedTuple):
     index: list[int]  # their indices among the limit samples
     rows: np.ndarray  # their basis rows
     rate: np.ndarray  # B u
-    lower: np.ndarray  # the limitations there
-    upper: np.ndarray
-    up: np.ndarray  # B u > 0
+    limitations: np.ndarray  # (2, samples): the lower and the upper limitation there
 
 
 _PRE_FLIGHT: "weakref.WeakKeyDictionary[DragModel, dict]" = weakref.WeakKeyDictionary()
@@ -436,7 +437,7 @@ class SplineProfileLaw(ProfileLaw):
         per, grad = self.quadrature.ranges(d, speed, part)  # per: 10 intervals and a slot for the transition
         r_t, dr_t = self._transition_range(d[3])
         grad[3] += dr_t
-        r = float(per.sum()) + r_t
+        r = float(_SUM(per)) + r_t
         per[10] = r_t
         result = (r, per, grad)
         self._range_memo = (key, result)
@@ -496,20 +497,27 @@ class SplineProfileLaw(ProfileLaw):
             rows = self.limit_rows[:m]
             dd = rows @ self.d
             b = rows @ u
-            seen = np.abs(b) > 1e-9
-            b, dd = b[seen], dd[seen]
-            lower, upper, up = self.limit_lower[:m][seen], self.limit_upper[:m][seen], b > 0.0
-        else:  # a fixed one: the samples it moves, kept
-            key = u.tobytes()  # by value: a deep copy of the law (the plan's candidate flights) finds them too
-            s = self._seen.get(key)
-            if s is None:
-                s = self._seen[key] = self._samples_seen_by(u)
-            n = bisect.bisect_left(s.index, m)  # those below the speed
-            dd, b, lower, upper, up = s.rows[:n] @ self.d, s.rate[:n], s.lower[:n], s.upper[:n], s.up[:n]
-        lo = np.minimum(lower - dd, 0.0) / b  # the shift to the lower limitation,
-        hi = np.maximum(upper - dd, 0.0) / b  # the upper one (signed as b)
-        d_max = float(_MIN(np.where(up, hi, lo), initial=math.inf))
-        d_min = float(_MAX(np.where(up, lo, hi), initial=-math.inf))
+            b = np.where(np.abs(b) > 1e-9, b, math.nan)  # a sample u does not move: NaN, which fmin/fmax skip
+            lo = np.minimum(self.limit_lower[:m] - dd, 0.0) / b  # the shift to the lower limitation,
+            hi = np.maximum(self.limit_upper[:m] - dd, 0.0) / b  # the upper one (signed as b)
+            # Of the two, the one >= 0 bounds the shift above and the one <= 0 below (as the sign of b picks them).
+            d_max = float(_FMIN(np.fmax(lo, hi), initial=math.inf))
+            d_min = float(_FMAX(np.fmin(lo, hi), initial=-math.inf))
+            return self._ordered_bounds(u, d_min, d_max)
+        # A fixed one: the samples it moves, kept.
+        key = u.tobytes()  # by value: a deep copy of the law (the plan's candidate flights) finds them too
+        s = self._seen.get(key)
+        if s is None:
+            s = self._seen[key] = self._samples_seen_by(u)
+        n = bisect.bisect_left(s.index, m)  # those below the speed
+        # Both limitations in one pass: (lower - B d, upper - B d) within (<= 0, >= 0), over B u: the two shifts.
+        lo, hi = np.maximum(np.minimum(s.limitations[:, :n] - s.rows[:n] @ self.d, _GAP_MAX), _GAP_MIN) / s.rate[:n]
+        return self._ordered_bounds(u, float(_MAX(np.minimum(lo, hi), initial=-math.inf)),
+                                    float(_MIN(np.maximum(lo, hi), initial=math.inf)))
+
+    def _ordered_bounds(self, u: np.ndarray, d_min: float, d_max: float) -> tuple[float, float]:
+        """The shift's range (d_min, d_max) along u within the limitations, narrowed to keep nodes 11-14 in order
+        and node 4 above its floor (:meth:`_bounds`)."""
         # Nodes 11-14 keep the drag non-decreasing as the speed falls (node k >= node k + 1): a drop would ask the
         # vehicle to climb at near-orbital speed right after diving onto the node above it. A pair already out of
         # order may only be brought back.
@@ -530,8 +538,7 @@ class SplineProfileLaw(ProfileLaw):
         upper limitation capped: :meth:`_set_speeds`, :meth:`_fill_limit_rows`, :meth:`_cap_at_reachable_drag`)."""
         b = self.limit_rows @ u
         i = np.flatnonzero(np.abs(b) > 1e-9)
-        b = b[i]
-        return _SeenSamples(i.tolist(), self.limit_rows[i], b, self.limit_lower[i], self.limit_upper[i], b > 0.0)
+        return _SeenSamples(i.tolist(), self.limit_rows[i], b[i], np.stack((self.limit_lower[i], self.limit_upper[i])))
 
     def _correct_groups(self, groups, speed: float, range_to_go: float, gain: float, err_max: float,
                         step_max: float) -> None:

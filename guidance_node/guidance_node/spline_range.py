@@ -38,7 +38,7 @@ __all__ = ["PartialInterval", "SplineBasis", "RangeAlong", "RangeQuadrature", "s
 
 _GL_POINTS = 8
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(_GL_POINTS)
-_EYE = {n: np.eye(n) for n in (4, 7)}  # the unit vectors of a phase's nodes (4 or 7 of them)
+_SUM = np.add.reduce  # ndarray.sum without its Python-level wrapper (the same reduction)
 
 
 def _gauss_points(lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -48,40 +48,45 @@ def _gauss_points(lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarra
     return (0.5 * (lo + hi))[:, None] + half * _GL_X[None, :], half
 
 
-def not_a_knot_coefficients(x: np.ndarray, y: np.ndarray) -> np.ndarray:
-    """The piecewise-cubic coefficients ``(4, len(x) - 1, columns)`` of the not-a-knot cubic spline through
-    ``(x, y)`` (thesis eq. 83), for 4 or more points: scipy's ``CubicSpline(x, y, bc_type="not-a-knot").c``
-    with scipy's own arithmetic (the slopes at the knots from its tridiagonal system, solved by the same
-    LAPACK ``gtsv``, then the Hermite form of ``CubicHermiteSpline``), bit for bit, without the input
-    checks and array-API dispatch that cost ~0.13 ms per spline (tests compare it with scipy)."""
-    n = x.size
-    dx = x[1:] - x[:-1]  # np.diff, without its Python-level wrapper
-    dxr = dx[:, None]
-    slope = (y[1:] - y[:-1]) / dxr
-    a = np.zeros((3, n))  # banded: upper, diagonal, lower
-    b = np.empty((n,) + y.shape[1:], dtype=y.dtype)
-    a[1, 1:-1] = 2 * (dx[:-1] + dx[1:])
-    a[0, 2:] = dx[:-1]
-    a[-1, :-2] = dx[1:]
-    b[1:-1] = 3 * (dxr[1:] * slope[:-1] + dxr[:-1] * slope[1:])
-    a[1, 0] = dx[1]
-    a[0, 1] = x[2] - x[0]
-    d = x[2] - x[0]
-    b[0] = ((dxr[0] + 2 * d) * dxr[1] * slope[0] + dxr[0] ** 2 * slope[1]) / d
-    a[1, -1] = dx[-2]
-    a[-1, -2] = x[-1] - x[-3]
-    d = x[-1] - x[-3]
-    b[-1] = (dxr[-1] ** 2 * slope[-2] + (2 * d + dxr[-1]) * dxr[-2] * slope[-1]) / d
-    _, _, _, s, info = _gtsv(a[2, :-1], a[1, :], a[0, 1:], b, False, False, False, True)
+def unit_not_a_knot_coefficients(x: list[float]) -> np.ndarray:
+    """The piecewise-cubic coefficients ``(4, n - 1, n)`` of the not-a-knot cubic splines (thesis eq. 83) of the n
+    unit vectors on the knots ``x`` (ascending, n >= 4): scipy's ``CubicSpline(x, np.eye(n), bc_type="not-a-knot").c``
+    with scipy's own arithmetic (the slopes at the knots from its tridiagonal system, solved by the same LAPACK
+    ``gtsv``, then the Hermite form of ``CubicHermiteSpline``), bit for bit (tests compare it with scipy). The
+    elementwise steps run on Python floats, the same IEEE operations in the same order: on a 4 x 4 system a
+    numpy call costs more than its arithmetic, and scipy's input checks and array-API dispatch ~0.13 ms more."""
+    n = len(x)
+    dx = [b - a for a, b in zip(x[:-1], x[1:])]
+    zero = [0.0] * n
+    slope = []  # (y[i + 1] - y[i]) / dx[i] of the unit vectors: (0 - 1) / h at column i, (1 - 0) / h at i + 1
+    for i, h in enumerate(dx):
+        row = zero.copy()
+        row[i], row[i + 1] = -1.0 / h, 1.0 / h
+        slope.append(row)
+    d0, d1 = x[2] - x[0], x[-1] - x[-3]
+    f, g = (dx[0] + 2 * d0) * dx[1], dx[0] * dx[0]
+    b = [[(f * p + g * q) / d0 for p, q in zip(slope[0], slope[1])]]
+    for k in range(n - 2):
+        hk1, hk = dx[k + 1], dx[k]
+        b.append([3 * (hk1 * p + hk * q) for p, q in zip(slope[k], slope[k + 1])])
+    f, g = dx[-1] * dx[-1], (2 * d1 + dx[-1]) * dx[-2]
+    b.append([(f * p + g * q) / d1 for p, q in zip(slope[-2], slope[-1])])
+    diagonal = [dx[1]] + [2 * (a + c) for a, c in zip(dx[:-1], dx[1:])] + [dx[-2]]
+    _, _, _, s, info = _gtsv(np.array(dx[1:] + [d1]), np.array(diagonal), np.array([d0] + dx[:-1]), np.array(b),
+                             True, True, True, True)
     if info != 0:
         raise np.linalg.LinAlgError(f"not-a-knot spline system is singular (gtsv info {info})")
-    t = (s[:-1] + s[1:] - 2 * slope) / dxr
-    c = np.empty((4,) + t.shape)  # np.stack of the Hermite form's four rows
-    c[0] = t / dxr
-    c[1] = (slope - s[:-1]) / dxr - t
-    c[2] = s[:-1]
-    c[3] = y[:-1]
-    return c
+    s = s.tolist()
+    c0, c1, c3 = [], [], []
+    for i, h in enumerate(dx):
+        si, sl = s[i], slope[i]
+        t = [(a + c - 2 * m) / h for a, c, m in zip(si, s[i + 1], sl)]
+        c0.append([tj / h for tj in t])
+        c1.append([(m - a) / h - tj for a, m, tj in zip(si, sl, t)])
+        unit = zero.copy()
+        unit[i] = 1.0
+        c3.append(unit)
+    return np.array((c0, c1, s[:-1], c3))
 
 
 class _Cubic:
@@ -96,7 +101,7 @@ class _Cubic:
         self.breaks = self.x.tolist()
         n = self.x.size
         self.cols = slice(first, first + n)
-        self.c = not_a_knot_coefficients(self.x, _EYE[n])  # (4, n-1, n), C-contiguous
+        self.c = unit_not_a_knot_coefficients(self.breaks)  # (4, n-1, n), C-contiguous
         self.last = n - 2
         self._inner = self.x[1:-1]
         self._gauss_rows: np.ndarray | None = None
@@ -241,9 +246,9 @@ class RangeQuadrature:
         else:
             self.rows[:6] = basis.straight.gauss_rows()  # intervals of nodes 4-10: the straight line's, made once
             first = 6
-        for i in range(first, 10):
-            spline = basis.straight if i < 6 else basis.connection if i == 6 else basis.heat_flux_peak
-            self.rows[i] = spline.ascending(self.points[i])
+        if first == 6:
+            self.rows[6] = basis.connection.ascending(self.points[6])
+        self.rows[7:] = basis.heat_flux_peak(self.points[7:].ravel()).reshape(3, _GL_POINTS, NODE_COUNT)  # one call
         self.vw = self.points * self.weights  # v * w
         self._rows_flat = self.rows.reshape(10 * _GL_POINTS, NODE_COUNT)
         self._vw_flat = self.vw.ravel()
@@ -291,7 +296,7 @@ class RangeQuadrature:
         inv = 1.0 / (part.block_rows @ d)
         f = part.block_vw * inv
         per = np.zeros(11)
-        per[:part.k + 1] = f.reshape(part.k + 1, _GL_POINTS).sum(axis=1)
+        per[:part.k + 1] = _SUM(f.reshape(part.k + 1, _GL_POINTS), axis=1)
         return per, -((f * inv) @ part.block_rows)
 
 
@@ -320,4 +325,4 @@ class RangeAlong:
     def __call__(self, s: float) -> tuple[float, float]:
         inv = 1.0 / (self._drag + s * self._rate)
         f = self._vw * inv
-        return float(f.sum()), -float((f * inv) @ self._rate)
+        return float(_SUM(f)), -float((f * inv) @ self._rate)

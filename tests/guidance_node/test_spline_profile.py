@@ -196,17 +196,18 @@ def test_basis_row_and_rows_agree_with_scipy_at_and_beyond_the_breaks(model):
 
 
 def test_not_a_knot_coefficients_are_scipys_bit_for_bit():
-    """The spline coefficients the basis is built from equal scipy's ``CubicSpline(..., "not-a-knot").c``
-    exactly (not only closely: the golden bag regresses bit for bit), for 4 to 8 knots, unit vectors and
-    random values."""
-    from guidance_node.spline_range import not_a_knot_coefficients
+    """The spline coefficients the basis is built from (the unit vectors' splines) equal scipy's
+    ``CubicSpline(x, np.eye(n), "not-a-knot").c`` exactly (not only closely: the golden bag regresses bit for
+    bit), for 4 to 8 knots, spread and clustered."""
+    from guidance_node.spline_range import unit_not_a_knot_coefficients
 
     rng = np.random.default_rng(12)
     for n in range(4, 9):
-        for trial in range(40):
-            x = np.sort(rng.uniform(300.0, 8000.0, n))
-            y = np.eye(14)[:n] if trial % 2 else rng.normal(size=(n, 14))
-            assert np.array_equal(not_a_knot_coefficients(x, y), CubicSpline(x, y, bc_type="not-a-knot").c)
+        for trial in range(60):
+            x = np.sort(rng.uniform(300.0, 8000.0, n) if trial % 2 else 7000.0 + rng.uniform(0.0, 5.0, n))
+            c = unit_not_a_knot_coefficients(x.tolist())
+            assert c.flags.c_contiguous
+            assert np.array_equal(c, CubicSpline(x, np.eye(n), bc_type="not-a-knot").c)
 
 
 def test_kept_rows_after_moving_node_14_equal_rows_built_afresh(model):
