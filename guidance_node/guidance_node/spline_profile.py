@@ -79,7 +79,6 @@ _DRAG_KEYS = tuple(f"node_{i + 1:02d}_drag_mps2" for i in range(NODE_COUNT) if i
 _MIN, _MAX = np.minimum.reduce, np.maximum.reduce
 _FMIN, _FMAX = np.fmin.reduce, np.fmax.reduce  # NaN-skipping
 _SUM = np.add.reduce  # ndarray.sum without its Python-level wrapper
-_GAP_MAX, _GAP_MIN = np.array([[0.0], [math.inf]]), np.array([[-math.inf], [0.0]])  # lower gap <= 0, upper >= 0
 _TRANSLATION_TOLERANCE_M = 50.0  # the handover translation stops this close to the range to go
 _HEAT_LOAD_ITERATIONS = 6  # Newton steps of the heat-load translation (converges in 2-3)
 _HEAT_LOAD_TOLERANCE = 1e-4  # of the limit
@@ -150,7 +149,8 @@ class _SeenSamples(NamedTuple):
     index: list[int]  # their indices among the limit samples
     rows: np.ndarray  # their basis rows
     rate: np.ndarray  # B u
-    limitations: np.ndarray  # (2, samples): the lower and the upper limitation there
+    lower: np.ndarray  # the limitations there
+    upper: np.ndarray
 
 
 _PRE_FLIGHT: "weakref.WeakKeyDictionary[DragModel, dict]" = weakref.WeakKeyDictionary()
@@ -510,8 +510,10 @@ class SplineProfileLaw(ProfileLaw):
         if s is None:
             s = self._seen[key] = self._samples_seen_by(u)
         n = bisect.bisect_left(s.index, m)  # those below the speed
-        # Both limitations in one pass: (lower - B d, upper - B d) within (<= 0, >= 0), over B u: the two shifts.
-        lo, hi = np.maximum(np.minimum(s.limitations[:, :n] - s.rows[:n] @ self.d, _GAP_MAX), _GAP_MIN) / s.rate[:n]
+        dd, b = s.rows[:n] @ self.d, s.rate[:n]
+        lo = np.minimum(s.lower[:n] - dd, 0.0) / b
+        hi = np.maximum(s.upper[:n] - dd, 0.0) / b
+        # Of the two, the one >= 0 bounds the shift above and the one <= 0 below (as the sign of b picks them).
         return self._ordered_bounds(u, float(_MAX(np.minimum(lo, hi), initial=-math.inf)),
                                     float(_MIN(np.maximum(lo, hi), initial=math.inf)))
 
@@ -538,7 +540,7 @@ class SplineProfileLaw(ProfileLaw):
         upper limitation capped: :meth:`_set_speeds`, :meth:`_fill_limit_rows`, :meth:`_cap_at_reachable_drag`)."""
         b = self.limit_rows @ u
         i = np.flatnonzero(np.abs(b) > 1e-9)
-        return _SeenSamples(i.tolist(), self.limit_rows[i], b[i], np.stack((self.limit_lower[i], self.limit_upper[i])))
+        return _SeenSamples(i.tolist(), self.limit_rows[i], b[i], self.limit_lower[i], self.limit_upper[i])
 
     def _correct_groups(self, groups, speed: float, range_to_go: float, gain: float, err_max: float,
                         step_max: float) -> None:

@@ -131,7 +131,7 @@ class _Cubic:
 
     def __call__(self, v: np.ndarray) -> np.ndarray:
         i = np.searchsorted(self._inner, v, side="right")  # the interval, the end ones extended (0 to n - 2)
-        return self._rows(self.c[:, i], (v - self.x[i])[:, None])
+        return self._rows(np.take(self.c, i, axis=1), (v - self.x[i])[:, None])  # take: 4x faster than c[:, i]
 
     def ascending(self, v: np.ndarray) -> np.ndarray:
         """:meth:`__call__` of ascending speeds. When the first and last lie on one piece (a quadrature
