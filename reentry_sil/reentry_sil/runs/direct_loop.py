@@ -33,6 +33,7 @@ from guidance_node.guidance_step import build_guidance, guidance_model_for, guid
 from navigation_node.navigation_errors import NavigationErrors
 from navigation_node.parameters import NavigationParameters
 from reentry_common.atmosphere import US76Atmosphere, us76
+from reentry_common.gc_policy import collector_paused
 from reentry_common.scenario import Scenario, load_scenario
 from reentry_common.vehicle import Vehicle
 from reentry_sim_node.dynamics import FlightPoint
@@ -170,7 +171,13 @@ def fly_closed_loop(setup: FlightSetup, pre_entry_bank_rad: float | None = None,
 
 
 def _fly(setup: FlightSetup, state: LoopState, stop_at_handover: bool = False, stop_when=None) -> str:
-    """Fly ``state`` on in place; returns the stop reason."""
+    """Fly ``state`` on in place; returns the stop reason. Python's cyclic garbage collector is paused while it
+    flies (:func:`~reentry_common.gc_policy.collector_paused`): a full collection in a step costs 20-26 ms."""
+    with collector_paused():
+        return _fly_steps(setup, state, stop_at_handover, stop_when)
+
+
+def _fly_steps(setup: FlightSetup, state: LoopState, stop_at_handover: bool, stop_when) -> str:
     plant, errors, guidance, control = state.plant, state.errors, state.guidance, state.control
     points, outputs, commands = state.points, state.outputs, state.commands
     while not plant.stopped:
