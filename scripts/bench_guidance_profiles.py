@@ -5,9 +5,9 @@ For each profile (shuttle, spline in the given modes) on a scenario: the whole d
 (``fly_closed_loop``, plant + navigation + guidance + control, after the pre-flight plan: best of
 ``--repeat``), and the guidance step alone (``EntryGuidance.update`` timed inside ``--repeat`` more
 flights, each step's least time over them: median, 99th percentile and largest over the closed-loop
-steps; the handover step, the first closed-loop one, which holds the spline's node-14 move and
-translation; the largest closed-loop step of a single flight, noise included; the first step, which
-builds the profile during pre-entry).
+steps, and every step, pre-entry too, over issue 12's 0.5 ms, by name; the handover step, the first
+closed-loop one, which holds the spline's node-14 move and translation; the largest closed-loop step of a
+single flight, noise included; the first step, which builds the profile during pre-entry).
 
 ``--warm N`` adds the same steps warm: each repeated on N copies of its guidance state (``copy.deepcopy`` before
 the step), the least and the median over the copies; the difference to the flight's number is what running once,
@@ -27,6 +27,7 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+TARGET_STEP_S = 0.5e-3  # issue 12: a spline guidance step at most 0.5 ms
 
 
 def measure(scenario: Path, overrides: dict, repeat: int) -> dict:
@@ -65,7 +66,17 @@ def measure(scenario: Path, overrides: dict, repeat: int) -> dict:
             "p99_ms": 1e3 * closed[int(0.99 * (len(closed) - 1))], "max_ms": 1e3 * closed[-1],
             "handover_ms": 1e3 * best[handover], "first_ms": 1e3 * best[0],
             "max_single_ms": 1e3 * min(max(s for s, p in zip(run, phases) if p != "pre_entry") for run in runs),
+            "over_target": [(_step_name(i, handover), 1e3 * t) for i, t in enumerate(best) if t > TARGET_STEP_S],
             "bank_deg": math.degrees(bank)}
+
+
+def _step_name(i: int, handover: int) -> str:
+    """A step's name by its place: the build (first step), pre-entry k, the handover, or handover+k."""
+    if i == 0:
+        return "build"
+    if i < handover:
+        return f"pre-entry {i}"
+    return "handover" if i == handover else f"handover+{i - handover}"
 
 
 def measure_warm(scenario: Path, overrides: dict, copies: int) -> dict:
@@ -133,6 +144,8 @@ def main(argv=None) -> int:
               f"{m['median_ms']:.3f} ms, p99 {m['p99_ms']:.3f} ms, max {m['max_ms']:.3f} ms, handover "
               f"{m['handover_ms']:.3f} ms (largest in one flight {m['max_single_ms']:.3f} ms); first step (the "
               f"build, pre-entry) {m['first_ms']:.3f} ms")
+        print(f"{'':28s} steps over {1e3 * TARGET_STEP_S:.1f} ms: " + (", ".join(
+            f"{name} {ms:.3f}" for name, ms in m["over_target"]) or "none"))
         if args.warm > 0:
             w = measure_warm(args.scenario, ov, args.warm)
             print(f"{'':28s} warm ({args.warm} copies, least/median): " + ", ".join(

@@ -153,6 +153,12 @@ class _SeenSamples(NamedTuple):
     upper: np.ndarray
 
 
+def _seen_below(seen: dict[bytes, _SeenSamples], first_changed: int) -> dict[bytes, _SeenSamples]:
+    """The kept samples of the directions whose samples all lie below the limit sample ``first_changed``, from which
+    on the rows change (the handover's heat-flux-peak rows above V11): their rows and limitations stay the same."""
+    return {key: s for key, s in seen.items() if s.index and s.index[-1] < first_changed}
+
+
 _PRE_FLIGHT: "weakref.WeakKeyDictionary[DragModel, dict]" = weakref.WeakKeyDictionary()
 
 
@@ -280,7 +286,7 @@ class SplineProfileLaw(ProfileLaw):
         unchanged and kept (the same numbers: the rows there come from the same two splines), and so are the
         limit samples: a bound looks at the samples below the vehicle's speed, which the handover's V14 is,
         so the old V14 and the grid above the new one never count again."""
-        previous = getattr(self, "basis", None)
+        previous, seen = getattr(self, "basis", None), getattr(self, "_seen", {})
         self.speeds = v
         self.basis = SplineBasis(v, previous, self._pre.straight)
         kept = self.basis.same_below_node_11(previous) and v[13] <= previous.speeds[13]
@@ -292,6 +298,7 @@ class SplineProfileLaw(ProfileLaw):
             self._heat_cw = (np.interp(q.points, self.model.corridor.velocity_mps, self._heat_c) * q.weights).ravel()
         if kept and self.limit_v is not None:  # the rows above V11 are the new heat-flux-peak spline's: pending
             self._limit_rows_done = min(self._limit_rows_done, self._limit_above_v11)
+            self._seen = _seen_below(seen, self._limit_above_v11)  # the straight line's shift keeps its samples
         else:
             self.limit_v = None
 
@@ -317,7 +324,16 @@ class SplineProfileLaw(ProfileLaw):
             return
         self.limit_rows[done:] = self.basis.rows_ascending(self.limit_v[done:])
         self._limit_rows_done = self.limit_v.size
-        self._seen = {}
+        self._seen = _seen_below(self._seen, done)
+
+    def _prepare_in_pre_entry(self) -> None:
+        """Pre-entry's spare time (no correction): in one step the build's deferred limit rows, in the next the samples
+        the straight line's rigid shift moves (the translation's first direction and the heat-flux-peak phase's
+        first parameter), which the handover's node-14 move keeps (:func:`_seen_below`)."""
+        if self.limit_v is None or self._limit_rows_done < self.limit_v.size:
+            self._fill_limit_rows()
+        else:
+            self._kept_samples(_STRAIGHT_LINE_NODES)
 
     def _snapshot(self) -> SplineProfile:
         drags = self.d.tolist()
@@ -350,7 +366,7 @@ class SplineProfileLaw(ProfileLaw):
             if p.spline_reachable_bank_deg > 0.0:
                 self._cap_at_reachable_drag(nav)
         elif phase == Phase.PRE_ENTRY and not self._built_this_step:
-            self._fill_limit_rows()  # the build's deferred rows, in a pre-entry step (no correction: spare time)
+            self._prepare_in_pre_entry()
         self._built_this_step = False
         if phase == Phase.TRANSITION and previous != Phase.TRANSITION:
             slope = (self.d[3] - t.drag_mps2) / max(energy - t.energy_jpkg, 1.0)
@@ -504,11 +520,7 @@ class SplineProfileLaw(ProfileLaw):
             d_max = float(_FMIN(np.fmax(lo, hi), initial=math.inf))
             d_min = float(_FMAX(np.fmin(lo, hi), initial=-math.inf))
             return self._ordered_bounds(u, d_min, d_max)
-        # A fixed one: the samples it moves, kept.
-        key = u.tobytes()  # by value: a deep copy of the law (the plan's candidate flights) finds them too
-        s = self._seen.get(key)
-        if s is None:
-            s = self._seen[key] = self._samples_seen_by(u)
+        s = self._kept_samples(u)  # a fixed one: the samples it moves, kept
         n = bisect.bisect_left(s.index, m)  # those below the speed
         dd, b = s.rows[:n] @ self.d, s.rate[:n]
         lo = np.minimum(s.lower[:n] - dd, 0.0) / b
@@ -533,6 +545,15 @@ class SplineProfileLaw(ProfileLaw):
         if u[3] > 0.0:
             d_min = max(d_min, min(0.0, (self.node4_floor - self.d[3]) / u[3]))
         return d_min, d_max
+
+    def _kept_samples(self, u: np.ndarray) -> "_SeenSamples":
+        """:meth:`_samples_seen_by` of the fixed direction u, found once and kept until its samples, their rows or the
+        limitations change."""
+        key = u.tobytes()  # by value: a deep copy of the law (the plan's candidate flights) finds them too
+        s = self._seen.get(key)
+        if s is None:
+            s = self._seen[key] = self._samples_seen_by(u)
+        return s
 
     def _samples_seen_by(self, u: np.ndarray) -> "_SeenSamples":
         """The limit samples whose basis row sees the fixed direction u (:meth:`_bounds`), with what a bound needs
@@ -604,7 +625,7 @@ class SplineProfileLaw(ProfileLaw):
         part = self.quadrature.partial(min(speed, self.speeds[13]))
         if range_to_go < self._range(self.d, speed, part)[0]:
             self._newton_along(self._onto_limitation(False, 10, 13), speed, range_to_go, part)
-        r = self._newton_along(_STRAIGHT_LINE_NODES, speed, range_to_go, part)
+        r = self._newton_along(_STRAIGHT_LINE_NODES, speed, range_to_go, part, keep=True)  # a fixed direction
         more_range = range_to_go > r
         # Toward the lower limitation the straight line goes onto it first (nodes 4-10, index 3-9), so that it
         # takes the limitation's shape instead of keeping the mode's hump above it at low speed.
@@ -626,11 +647,11 @@ class SplineProfileLaw(ProfileLaw):
         the range."""
         return self.limits.lower_at(self.speeds) if more_range else self.limits.upper_at(self.speeds)
 
-    def _newton_along(self, u: np.ndarray, speed: float, range_to_go: float, part) -> float:
+    def _newton_along(self, u: np.ndarray, speed: float, range_to_go: float, part, keep: bool = False) -> float:
         """Move the nodes along u, within the limitations, until the predicted range is the range to go: Newton
         on 1/R(s), nearly linear in the shift s where R (an integral of 1/D) is not (Newton on R overshoots a
         shift that lowers the drag: 5-6 iterations against 2-3). Returns the predicted range of the result."""
-        lo, hi = self._bounds(u, speed)
+        lo, hi = self._bounds(u, speed, keep)
         base, shift = self.d.copy(), 0.0
         along = self.quadrature.along(base, u, min(speed, self.speeds[13]), part)
 

@@ -198,12 +198,21 @@ class SplineBasis:
         return out
 
     def rows_ascending(self, v: np.ndarray) -> np.ndarray:
-        """:meth:`rows` of ascending speeds, the same numbers: when the first and last speed lie on one
-        phase spline (the points of one interval), that spline is evaluated without the phase masks."""
+        """:meth:`rows` of ascending speeds, the same numbers without the phase masks: when the first and last
+        speed lie on one phase spline (the points of one interval), that spline alone; else each phase's
+        contiguous run of speeds (found by ``searchsorted`` with :meth:`rows`' comparisons) on its spline."""
         first = self._spline_at(v[0]) if v.size else None
         if v.size and first is self._spline_at(v[-1]):
             return np.zeros((v.size, NODE_COUNT)) if first is None else first.ascending(v)
-        return self.rows(v)
+        s = self.speeds
+        i4 = int(np.searchsorted(v, s[3], side="left"))  # v >= V4 from here
+        i10, i11 = np.searchsorted(v, s[9:11], side="right").tolist()  # v > V10, v > V11 from these
+        out = np.zeros((v.size, NODE_COUNT))
+        runs = ((i4, i10, self.straight), (i10, i11, self.connection), (i11, v.size, self.heat_flux_peak))
+        for lo, hi, spline in runs:
+            if hi > lo:
+                out[lo:hi] = spline.ascending(v[lo:hi])
+        return out
 
     def row(self, v: float) -> np.ndarray:
         """The basis row at one speed."""

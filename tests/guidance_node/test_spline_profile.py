@@ -242,23 +242,29 @@ def test_kept_rows_after_moving_node_14_equal_rows_built_afresh(model):
     for lo, hi in ((v[3] - 50.0, v[3]), (v[3], v[4]), (v[8], v[9]), (v[9], v[10]), (v[10], v[12]), (v[3], v[13])):
         x = np.linspace(lo, hi, 9)
         assert np.array_equal(fresh.rows_ascending(x), fresh.rows(x))
+    x = np.sort(np.concatenate((np.linspace(v[3] - 30.0, v[13], 601), v)))  # every node speed exactly, as the samples
+    assert np.array_equal(fresh.rows_ascending(x), fresh.rows(x))
 
 
 def test_bounds_of_a_kept_direction_equal_the_bounds_found_afresh_and_hold_the_limitations(model, monkeypatch):
     """The bounds of a phase's fixed direction from its kept samples (``keep=True``, the samples it moves found
     once) equal those found from every sample, at speeds across the profile, before and after the profile, the limit
     rows or the limitations change (the handover's node-14 move, a correction, a deep copy of the law, the upper
-    limitation capped by a reachable drag); and the profile
-    shifted to either bound stays within the limitations on every sample below the speed (1e-9 m/s^2)."""
+    limitation capped by a reachable drag); the samples kept through the node-14 move (the directions that move
+    none of nodes 11-14) equal those found afresh; and the profile shifted to either bound stays within the
+    limitations on every sample below the speed (1e-9 m/s^2)."""
     import copy
 
     from guidance_node import spline_profile
     from guidance_node.spline_profile import direction
 
     law = law_for(model)
-    law._fill_limit_rows()
+    law._prepare_in_pre_entry()  # pre-entry's spare steps: the limit rows, then the straight line's samples
+    assert law._limit_rows_done == law.limit_v.size and not law._seen
+    law._prepare_in_pre_entry()
     dirs = [direction({n: 1.0 for n in range(4, 11)}), direction({11: 1.0}), direction({5: 1.0}),
             direction({4: 1.0, 5: 1.0, 6: 1.0, 7: 1.0, 8: 0.6, 9: 0.3}), direction({n: 1.0 for n in range(4, 15)})]
+    assert list(law._seen) == [dirs[0].tobytes()]
 
     def check(law):
         v = law.speeds
@@ -273,9 +279,19 @@ def test_bounds_of_a_kept_direction_equal_the_bounds_found_afresh_and_hold_the_l
                         assert np.all(drag >= np.minimum(law.limit_lower[below], law.limit_rows[below] @ law.d) - 1e-9)
                         assert np.all(drag <= np.maximum(law.limit_upper[below], law.limit_rows[below] @ law.d) + 1e-9)
 
+    def kept_equal_fresh(law):
+        for key, kept in law._seen.items():
+            u = np.frombuffer(key)
+            law._fill_limit_rows(u)
+            fresh = law._samples_seen_by(u)
+            assert kept.index == fresh.index and all(np.array_equal(a, b) for a, b in zip(kept[1:], fresh[1:]))
+
     check(law)
     law._start_at(7300.0, 1.4)  # the heat-flux-peak rows change: filled by the first bound of a u that needs them
+    assert list(law._seen) == [dirs[0].tobytes(), dirs[2].tobytes(), dirs[3].tobytes()]  # those below V11 kept
+    kept_equal_fresh(law)
     check(law)
+    kept_equal_fresh(law)
     law.d = law.d + 0.3 * dirs[0]
     check(law)
     check(copy.deepcopy(law))
