@@ -108,6 +108,8 @@ def direction(nodes: dict[int, float]) -> np.ndarray:
 
 _STRAIGHT_LINE_NODES = direction({n: 1.0 for n in range(4, 11)})  # the rigid shift of nodes 4-10
 _STRAIGHT_LINE_NODES.setflags(write=False)
+# The phase after each corrected one and its first interval (0-9 from V4): its directions are prepared ahead.
+_NEXT_PHASE = {Phase.HEAT_FLUX_PEAK: (Phase.CONNECTION, 6), Phase.CONNECTION: (Phase.STRAIGHT_LINE, 5)}
 
 
 class _NodeFourEnergy:
@@ -219,6 +221,7 @@ class SplineProfileLaw(ProfileLaw):
         self.profile: SplineProfile | None = None
         self.initial_profile: SplineProfile | None = None
         self._translated = False
+        self._found_samples = False  # whether this step found a fixed direction's samples (:meth:`_kept_samples`)
         self.limit_v: np.ndarray | None = None  # the limit samples, computed when needed (_fill_limit_rows)
         self._range_memo: tuple | None = None
         self._pre = _pre_flight(params, model, target)
@@ -384,10 +387,11 @@ class SplineProfileLaw(ProfileLaw):
         return self._range(self.d, speed)[0]
 
     def correct(self, phase: Phase, speed: float, energy: float, range_to_go: float) -> None:
+        self._found_samples = False
         if phase == Phase.TRANSITION:
             self._correct_transition(energy, speed, range_to_go)
         elif not self._translated:
-            self._translated = True
+            self._translated = self._found_samples = True  # the handover's step is busy enough
             self._translate(speed, range_to_go)
         else:
             p = self.params
@@ -402,6 +406,8 @@ class SplineProfileLaw(ProfileLaw):
             self._correct_groups(self.groups(phase, speed), speed, range_to_go, gain, err_max, step_max)
         if self.heat_load_check:
             self._check_heat_load(phase, speed, energy)
+        if phase in _NEXT_PHASE and not self._found_samples:  # a step with time to spare
+            self._prepare_next_phase(phase)
         if phase != Phase.TRANSITION:
             self.c = self._slope_through_node4()
         self.profile = self._snapshot()
@@ -553,7 +559,20 @@ class SplineProfileLaw(ProfileLaw):
         s = self._seen.get(key)
         if s is None:
             s = self._seen[key] = self._samples_seen_by(u)
+            self._found_samples = True
         return s
+
+    def _prepare_next_phase(self, phase: Phase) -> None:
+        """Find the kept samples of one of the next phase's fixed directions not found yet (at its first interval),
+        so that the step entering it does not find them all at once (six of them entering the straight line)."""
+        key = _NEXT_PHASE[phase]
+        if key not in self._directions:
+            self._directions[key] = self._groups(*key)
+        for u, _ in self._directions[key]:
+            if u.tobytes() not in self._seen:
+                self._fill_limit_rows(u)
+                self._kept_samples(u)
+                return
 
     def _samples_seen_by(self, u: np.ndarray) -> "_SeenSamples":
         """The limit samples whose basis row sees the fixed direction u (:meth:`_bounds`), with what a bound needs
