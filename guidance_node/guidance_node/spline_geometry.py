@@ -29,7 +29,8 @@ from .drag_model import DragModel, GuidanceCorridor
 from .spline_parameters import SHALLOW_MODES
 
 __all__ = ["NODE_COUNT", "heat_flux_end_candidates", "heat_flux_end_speed", "mach_speed_on_curve", "node_speeds",
-           "equidistant_drags", "mode_node_drags", "Limitations", "limitations"]
+           "equidistant_drags", "mode_node_drags", "Limitations", "limitations", "limitation_margin_cap_mps2",
+           "largest_limitation_margin_mps2"]
 
 NODE_COUNT = 14
 
@@ -149,19 +150,37 @@ class Limitations:
         return Limitations(v, self.lower_mps2, upper)
 
 
-def limitations(mode: str, corridor: GuidanceCorridor, node_v: np.ndarray, params) -> Limitations:
+def limitation_margin_cap_mps2(corridor: GuidanceCorridor, node_v: np.ndarray, params) -> float:
+    """The largest margin of the limitations: ``spline_limit_distance_fraction`` of the corridor width at the
+    narrowest node (4-14), the thesis' "limit distance" for strait corridors (:func:`limitations`)."""
+    v, nodes = corridor.velocity_mps, node_v[3:]
+    up, ceil = np.interp(nodes, v, corridor.upper_drag_mps2), np.interp(nodes, v, corridor.ceiling_drag_mps2)
+    return params.spline_limit_distance_fraction * float(np.min(up - ceil))
+
+
+def largest_limitation_margin_mps2(mode: str, params) -> float:
+    """The largest margin :func:`limitations` asks for in this mode: a cap at least this large changes nothing."""
+    low = params.spline_lower_margin_far_from_ceiling_g if mode == "far_from_ceiling" else params.spline_lower_margin_g
+    up = [params.spline_upper_margin_g]
+    if mode == "far_from_heat_flux":
+        up.append(params.spline_upper_margin_far_from_heat_flux_g)
+    elif mode in SHALLOW_MODES:
+        up.append(params.spline_upper_margin_far_from_pressure_load_g)
+    return max(low, *up) * G0
+
+
+def limitations(mode: str, corridor: GuidanceCorridor, node_v: np.ndarray, params,
+                cap: float | None = None) -> Limitations:
     """The limitations of thesis 4.1 (L2153-L2207, design note 3.3).
 
     Lower: the ceiling + 0.1 g (far_from_ceiling) or + 0.02 g (other modes). Upper: the upper limit
     - 0.1 g, - 0.2 g on the heat-flux-peak speeds (far_from_heat_flux), - 0.15 g below them (far
-    from q or n). Each margin is at most ``spline_limit_distance_fraction`` of the corridor width at
-    the narrowest node (4-14): the thesis' "limit distance" for strait corridors. Upper >= lower.
+    from q or n). Each margin is at most ``cap`` (by default :func:`limitation_margin_cap_mps2`). Upper >= lower.
     """
     v = corridor.velocity_mps
     up, ceil = corridor.upper_drag_mps2, corridor.ceiling_drag_mps2
-    nodes = node_v[3:]
-    width = float(np.min(np.interp(nodes, v, up) - np.interp(nodes, v, ceil)))
-    cap = params.spline_limit_distance_fraction * width
+    if cap is None:
+        cap = limitation_margin_cap_mps2(corridor, node_v, params)
     low_g = (params.spline_lower_margin_far_from_ceiling_g if mode == "far_from_ceiling"
              else params.spline_lower_margin_g)
     lower = ceil + min(low_g * G0, cap)

@@ -60,9 +60,12 @@ from .reachable_drag import reachable_drag
 from .reference_profile import TerminalPoint, terminal_point
 from .spline_geometry import (
     NODE_COUNT,
+    Limitations,
     equidistant_drags,
     heat_flux_end_candidates,
     heat_flux_end_speed,
+    largest_limitation_margin_mps2,
+    limitation_margin_cap_mps2,
     limitations,
     mach_speed_on_curve,
     mode_node_drags,
@@ -208,6 +211,27 @@ def _heat_flux_coefficients(model: GuidanceModel) -> np.ndarray:
     return hit[1]
 
 
+def _uncapped_limitations(params: GuidanceParameters, model: GuidanceModel,
+                          pre: _PreFlight) -> tuple[float, Limitations] | None:
+    """The limitations of the usual V11 when no margin is capped (a corridor wider than the margins over the limit
+    distance, as the IXV's), once per guidance model, mode and margins, before the first guidance step: the
+    build takes them when its cap changes nothing (``largest_limitation_margin_mps2``): (V11, limitations), None
+    without a usual V11."""
+    if pre.straight is None:
+        return None
+    c = model.corridor
+    cache = _PRE_FLIGHT.setdefault(model.drag_model, {})
+    key = ("limitations", id(c), params.spline_mode, pre.terminal.speed_mps, pre.v4, params.spline_lower_margin_g,
+           params.spline_lower_margin_far_from_ceiling_g, params.spline_upper_margin_g,
+           params.spline_upper_margin_far_from_heat_flux_g, params.spline_upper_margin_far_from_pressure_load_g)
+    hit = cache.get(key)
+    if hit is None or hit[0] is not c:
+        v11 = heat_flux_end_speed(c, math.inf, pre.v11_candidates)
+        v = node_speeds(pre.terminal.speed_mps, pre.v4, v11, v11 + 3.0)  # only V11 counts with the cap given
+        hit = cache[key] = (c, (v11, limitations(params.spline_mode, c, v, params, cap=math.inf)))
+    return hit[1]
+
+
 class SplineProfileLaw(ProfileLaw):
     """The custom spline profile (module docstring), in the mode ``params.spline_mode``."""
 
@@ -225,6 +249,7 @@ class SplineProfileLaw(ProfileLaw):
         self.limit_v: np.ndarray | None = None  # the limit samples, computed when needed (_fill_limit_rows)
         self._range_memo: tuple | None = None
         self._pre = _pre_flight(params, model, target)
+        self._uncapped = _uncapped_limitations(params, model, self._pre)
         self.e4 = self._pre.e4
         # The heat-load check (thesis L3188-L3198), on when the onboard vehicle has a heat-load limit.
         self.heat_load_limit = model.drag_model.vehicle.limits.heat_load_jpm2
@@ -245,7 +270,12 @@ class SplineProfileLaw(ProfileLaw):
         v14 = nav.speed_mps
         v11 = heat_flux_end_speed(c, v14, self._pre.v11_candidates)
         v = node_speeds(term.speed_mps, v4, v11, v14)
-        self.limits = limitations(p.spline_mode, c, v, p)
+        cap = limitation_margin_cap_mps2(c, v, p)
+        uncapped = self._uncapped  # (V11, limitations) made before flight: the same numbers when they apply
+        if uncapped is not None and v[10] == uncapped[0] and cap >= largest_limitation_margin_mps2(p.spline_mode, p):
+            self.limits = uncapped[1]
+        else:
+            self.limits = limitations(p.spline_mode, c, v, p, cap)
         self.node4_floor = _NODE4_FLOOR * term.drag_mps2
         d = mode_node_drags(p.spline_mode, c, v, term.drag_mps2, p)
         d[3:] = np.clip(d[3:], self.limits.lower_at(v[3:]), self.limits.upper_at(v[3:]))

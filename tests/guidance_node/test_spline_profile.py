@@ -517,3 +517,25 @@ def test_prebuilt_straight_line_spline_is_used_only_on_its_own_speeds(model):
     assert np.array_equal(law.basis.rows(x), SplineBasis(v).rows(x))
     other = straight_line_spline(v[3:10] + 1.0)
     assert SplineBasis(v, straight=other).straight is not other
+
+
+@pytest.mark.parametrize("mode", SPLINE_MODES)
+def test_the_builds_limitations_from_before_flight_equal_those_made_for_its_nodes(model, mode):
+    """The limitations the build takes ready-made (the usual V11, no margin capped: made before the first step)
+    equal exactly ``limitations()`` of the built node speeds, in every mode; with a limit distance small enough to cap
+    the margins the build makes them for its nodes instead, and they are those of the capped margins."""
+    from dataclasses import replace
+
+    from guidance_node.spline_geometry import limitations
+
+    law = law_for(model, mode)
+    assert law.limits is law._uncapped[1]
+    fresh = limitations(mode, model.corridor, law.speeds, law.params)
+    assert np.array_equal(law.limits.lower_mps2, fresh.lower_mps2)
+    assert np.array_equal(law.limits.upper_mps2, fresh.upper_mps2)
+    tight = replace(law.params, spline_limit_distance_fraction=0.01)
+    capped = initial_spline_profile(tight, model, TARGET, V_EIP)
+    assert capped.limits is not capped._uncapped[1]
+    fresh = limitations(mode, model.corridor, capped.speeds, tight)
+    assert np.array_equal(capped.limits.lower_mps2, fresh.lower_mps2)
+    assert not np.array_equal(capped.limits.lower_mps2, law.limits.lower_mps2)  # the cap binds: other limitations
