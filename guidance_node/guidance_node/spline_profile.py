@@ -348,6 +348,7 @@ class SplineProfileLaw(ProfileLaw):
             limit_v.sort()  # np.unique, without its Python-level wrapper
             self.limit_v = limit_v = limit_v[np.concatenate(([True], limit_v[1:] != limit_v[:-1]))]
             self._limit_v_list = limit_v.tolist()
+            self._limit_above_v10 = bisect.bisect_right(self._limit_v_list, float(v[9]))  # first sample above V10
             self._limit_above_v11 = bisect.bisect_right(self._limit_v_list, float(v[10]))  # first sample above V11
             self.limit_rows, self._limit_rows_done = np.zeros((limit_v.size, NODE_COUNT)), 0
             self.limit_lower = self.limits.lower_at(limit_v)
@@ -546,12 +547,13 @@ class SplineProfileLaw(ProfileLaw):
         self._fill_limit_rows(u)
         m = bisect.bisect_right(self._limit_v_list, speed)
         if not keep:  # a direction of this step only (the translation's, the move toward a limitation)
-            rows = self.limit_rows[:m]
+            i, m = self._samples_on_splines_of(u, m)
+            rows = self.limit_rows[i:m]
             dd = rows @ self.d
             b = rows @ u
             b = np.where(np.abs(b) > 1e-9, b, math.nan)  # a sample u does not move: NaN, which fmin/fmax skip
-            lo = np.minimum(self.limit_lower[:m] - dd, 0.0) / b  # the shift to the lower limitation,
-            hi = np.maximum(self.limit_upper[:m] - dd, 0.0) / b  # the upper one (signed as b)
+            lo = np.minimum(self.limit_lower[i:m] - dd, 0.0) / b  # the shift to the lower limitation,
+            hi = np.maximum(self.limit_upper[i:m] - dd, 0.0) / b  # the upper one (signed as b)
             # Of the two, the one >= 0 bounds the shift above and the one <= 0 below (as the sign of b picks them).
             d_max = float(_FMIN(np.fmax(lo, hi), initial=math.inf))
             d_min = float(_FMAX(np.fmin(lo, hi), initial=-math.inf))
@@ -564,6 +566,18 @@ class SplineProfileLaw(ProfileLaw):
         # Of the two, the one >= 0 bounds the shift above and the one <= 0 below (as the sign of b picks them).
         return self._ordered_bounds(u, float(_MAX(np.minimum(lo, hi), initial=-math.inf)),
                                     float(_MIN(np.maximum(lo, hi), initial=math.inf)))
+
+    def _samples_on_splines_of(self, u: np.ndarray, m: int) -> tuple[int, int]:
+        """The run [i, j) of the first m limit samples that lie on a phase spline through a node u moves: the rows
+        of the others are zero at u's nodes, so u moves none of them (straight line: nodes 4-10, samples V4-V10;
+        connection: nodes 9-12, (V10, V11]; heat-flux peak: nodes 11-14, above V11)."""
+        moved = np.flatnonzero(u)
+        if not moved.size:
+            return 0, 0
+        first, last = int(moved[0]), int(moved[-1])  # 0-based node indices
+        i = 0 if first <= 9 else self._limit_above_v10 if first <= 11 else self._limit_above_v11
+        j = m if last >= 10 else min(m, self._limit_above_v11 if last >= 8 else self._limit_above_v10)
+        return i, j
 
     def _ordered_bounds(self, u: np.ndarray, d_min: float, d_max: float) -> tuple[float, float]:
         """The shift's range (d_min, d_max) along u within the limitations, narrowed to keep nodes 11-14 in order

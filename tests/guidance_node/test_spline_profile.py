@@ -539,3 +539,30 @@ def test_the_builds_limitations_from_before_flight_equal_those_made_for_its_node
     fresh = limitations(mode, model.corridor, capped.speeds, tight)
     assert np.array_equal(capped.limits.lower_mps2, fresh.lower_mps2)
     assert not np.array_equal(capped.limits.lower_mps2, law.limits.lower_mps2)  # the cap binds: other limitations
+
+
+def test_bounds_of_a_one_off_direction_equal_the_definition_on_every_sample(model):
+    """The bounds of a direction used once (the translation's, a move toward a limitation), found on the samples of
+    the phase splines through its nodes only, equal the definition evaluated on every limit sample below the
+    speed: the largest shifts within both limitations (a sample already outside may only come back), for
+    directions on the straight line, the connection, the heat-flux peak and across them, at speeds in each phase."""
+    from guidance_node.spline_profile import direction
+
+    law = law_for(model)
+    law._start_at(7300.0, 1.4)
+    rng = np.random.default_rng(5)
+    v = law.speeds
+    for nodes in ((4, 5), (7, 8), (9, 10), (10,), (11,), (11, 12), (13, 14), (12, 13), range(4, 11), range(4, 15),
+                  (8, 13), (5, 11)):
+        u = direction({n: float(rng.uniform(0.2, 2.0)) * rng.choice((-1.0, 1.0)) for n in nodes})
+        law._fill_limit_rows(u)
+        for speed in (v[13], 0.5 * (v[10] + v[11]), 0.5 * (v[9] + v[10]), 0.5 * (v[5] + v[6])):
+            below = law.limit_v <= speed
+            dd, b = law.limit_rows[below] @ law.d, law.limit_rows[below] @ u
+            lo_lim, hi_lim = law.limit_lower[below], law.limit_upper[below]
+            d_min, d_max = -math.inf, math.inf
+            for k in np.flatnonzero(np.abs(b) > 1e-9):
+                to_lower, to_upper = min(lo_lim[k] - dd[k], 0.0) / b[k], max(hi_lim[k] - dd[k], 0.0) / b[k]
+                d_min, d_max = max(d_min, min(to_lower, to_upper)), min(d_max, max(to_lower, to_upper))
+            assert law._bounds(u, speed) == law._ordered_bounds(u, d_min, d_max)
+    assert law._bounds(np.zeros(14), v[13]) == law._ordered_bounds(np.zeros(14), -math.inf, math.inf)
