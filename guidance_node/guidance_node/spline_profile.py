@@ -621,7 +621,9 @@ class SplineProfileLaw(ProfileLaw):
     def _samples_seen_by(self, u: np.ndarray) -> "_SeenSamples":
         """The limit samples whose basis row sees the fixed direction u (:meth:`_bounds`), with what a bound needs
         of them; kept until the samples, their rows or the limitations change (new node speeds, rows filled, the
-        upper limitation capped: :meth:`_set_speeds`, :meth:`_fill_limit_rows`, :meth:`_cap_at_reachable_drag`)."""
+        upper limitation capped: :meth:`_set_speeds`, :meth:`_fill_limit_rows`, :meth:`_cap_at_reachable_drag`;
+        through the first two a direction whose samples all lie below the changed rows keeps them,
+        :func:`_seen_below`)."""
         b = self.limit_rows @ u
         i = np.flatnonzero(np.abs(b) > 1e-9)
         return _SeenSamples(i.tolist(), self.limit_rows[i], b[i], self.limit_lower[i], self.limit_upper[i])
