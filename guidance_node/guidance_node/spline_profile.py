@@ -569,15 +569,18 @@ class SplineProfileLaw(ProfileLaw):
 
     def _samples_on_splines_of(self, u: np.ndarray, m: int) -> tuple[int, int]:
         """The run [i, j) of the first m limit samples that lie on a phase spline through a node u moves: the rows
-        of the others are zero at u's nodes, so u moves none of them (straight line: nodes 4-10, samples V4-V10;
-        connection: nodes 9-12, (V10, V11]; heat-flux peak: nodes 11-14, above V11)."""
+        of the others are zero at u's nodes, so u moves none of them (the splines' node columns, ``cols``: straight
+        line nodes 4-10, samples V4-V10; connection nodes 9-12, (V10, V11]; heat-flux peak nodes 11-14, above V11)."""
         moved = np.flatnonzero(u)
         if not moved.size:
             return 0, 0
         first, last = int(moved[0]), int(moved[-1])  # 0-based node indices
-        i = 0 if first <= 9 else self._limit_above_v10 if first <= 11 else self._limit_above_v11
-        j = m if last >= 10 else min(m, self._limit_above_v11 if last >= 8 else self._limit_above_v10)
-        return i, j
+        b = self.basis
+        above_v10, above_v11 = self._limit_above_v10, self._limit_above_v11
+        i = 0 if first < b.straight.cols.stop else above_v10 if first < b.connection.cols.stop else above_v11
+        if last >= b.heat_flux_peak.cols.start:
+            return i, m
+        return i, min(m, above_v11 if last >= b.connection.cols.start else above_v10)
 
     def _ordered_bounds(self, u: np.ndarray, d_min: float, d_max: float) -> tuple[float, float]:
         """The shift's range (d_min, d_max) along u within the limitations, narrowed to keep nodes 11-14 in order

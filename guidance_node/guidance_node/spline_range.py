@@ -251,11 +251,8 @@ class RangeQuadrature:
         self.rows = np.empty((10, _GL_POINTS, NODE_COUNT))
         if previous is not None and basis.same_below_node_11(previous.basis):  # nodes 4-12 unchanged: the same points
             self.rows[:7] = previous.rows[:7]  # intervals of nodes 4-11
-            first = 7
         else:
             self.rows[:6] = basis.straight.gauss_rows()  # intervals of nodes 4-10: the straight line's, made once
-            first = 6
-        if first == 6:
             self.rows[6] = basis.connection.ascending(self.points[6])
         self.rows[7:] = basis.heat_flux_peak(self.points[7:].ravel()).reshape(3, _GL_POINTS, NODE_COUNT)  # one call
         self.vw = self.points * self.weights  # v * w
