@@ -113,6 +113,12 @@ _STRAIGHT_LINE_NODES = direction({n: 1.0 for n in range(4, 11)})  # the rigid sh
 _STRAIGHT_LINE_NODES.setflags(write=False)
 # The phase after each corrected one and its first interval (0-9 from V4): its directions are prepared ahead.
 _NEXT_PHASE = {Phase.HEAT_FLUX_PEAK: (Phase.CONNECTION, 6), Phase.CONNECTION: (Phase.STRAIGHT_LINE, 5)}
+# The handover translation's state between steps (:meth:`SplineProfileLaw._translate_stage`): the step that moves node
+# 14 waits, then the search for less range (if asked), the straight line's rigid shift, and the searches onto a
+# limitation (their node ranges, a tuple) that are left; None once done.
+_TRANSLATION_AFTER_HANDOVER = "after_handover"
+_TRANSLATION_START = "start"
+_TRANSLATION_STRAIGHT_LINE = "straight_line"
 
 
 class _NodeFourEnergy:
@@ -244,9 +250,10 @@ class SplineProfileLaw(ProfileLaw):
         self.target = target
         self.profile: SplineProfile | None = None
         self.initial_profile: SplineProfile | None = None
-        self._translated = False
+        self._translation: str | tuple[tuple[int, int], ...] | None = _TRANSLATION_START  # the first correction's
         self._found_samples = False  # whether this step found a fixed direction's samples (:meth:`_kept_samples`)
         self.limit_v: np.ndarray | None = None  # the limit samples, computed when needed (_fill_limit_rows)
+        self.quadrature: RangeQuadrature | None = None  # the range quadrature of the node speeds (_set_speeds)
         self._range_memo: tuple | None = None
         self._pre = _pre_flight(params, model, target)
         self._uncapped = _uncapped_limitations(params, model, self._pre)
@@ -283,10 +290,10 @@ class SplineProfileLaw(ProfileLaw):
         d[1:3] = 0.0  # nodes 2-3 lie on the transition line (NaN in the snapshots)
         self.d = d
         self.terminal = term
-        self._set_speeds(v)
+        self._set_speeds(v, quadrature=False)
         self.c = self._slope_through_node4()
         self.profile = self.initial_profile = self._snapshot()
-        self._built_this_step = True  # the build's step is busy: the limit rows wait for the next one
+        self._built_this_step = True  # the build's step is busy: the quadrature and the limit rows wait (pre-entry)
 
     def _start_at(self, speed: float, drag: float) -> None:
         """End of pre-entry: node 14 becomes the vehicle's point (thesis L2902-L2904: "the first node is
@@ -312,9 +319,10 @@ class SplineProfileLaw(ProfileLaw):
             self.limit_upper = self.limits.upper_at(self.limit_v)
         self._seen = {}
 
-    def _set_speeds(self, v: np.ndarray) -> None:
-        """New node speeds: the basis and the quadrature; the limit samples (corridor grid and nodes, V4 to V14)
-        and their basis rows wait for the first bound that needs them or the next pre-entry step
+    def _set_speeds(self, v: np.ndarray, quadrature: bool = True) -> None:
+        """New node speeds: the basis and the quadrature (``quadrature`` false, the build's: in the next pre-entry
+        step, :meth:`_make_quadrature`; until then no range is predicted); the limit samples (corridor grid and
+        nodes, V4 to V14) and their basis rows wait for the first bound that needs them or the next pre-entry step
         (:meth:`_fill_limit_rows`). When only node 14 moved down (the handover), whatever lies below V11 is
         unchanged and kept (the same numbers: the rows there come from the same two splines), and so are the
         limit samples: a bound looks at the samples below the vehicle's speed, which the handover's V14 is,
@@ -323,17 +331,24 @@ class SplineProfileLaw(ProfileLaw):
         self.speeds = v
         self.basis = SplineBasis(v, previous, self._pre.straight)
         kept = self.basis.same_below_node_11(previous) and v[13] <= previous.speeds[13]
-        self.quadrature = RangeQuadrature(self.basis, self.quadrature if kept else None)
+        old_quadrature, self.quadrature = self.quadrature, None
+        if quadrature:
+            self._make_quadrature(old_quadrature if kept else None)
         self._directions: dict = {}
         self._seen: dict[bytes, _SeenSamples] = {}  # per fixed direction (:meth:`_bounds`)
-        if self.heat_load_check:  # C(V) times the weights on the fixed quadrature points
-            q, self._heat_partial = self.quadrature, None
-            self._heat_cw = (np.interp(q.points, self.model.corridor.velocity_mps, self._heat_c) * q.weights).ravel()
         if kept and self.limit_v is not None:  # the rows above V11 are the new heat-flux-peak spline's: pending
             self._limit_rows_done = min(self._limit_rows_done, self._limit_above_v11)
             self._seen = _seen_below(seen, self._limit_above_v11)  # the straight line's shift keeps its samples
         else:
             self.limit_v = None
+
+    def _make_quadrature(self, previous: RangeQuadrature | None = None) -> None:
+        """The range quadrature of the basis (``previous``: :class:`RangeQuadrature`'s) and the heat-load check's
+        weights on its points."""
+        self.quadrature = q = RangeQuadrature(self.basis, previous)
+        if self.heat_load_check:  # C(V) times the weights on the fixed quadrature points
+            self._heat_partial = None
+            self._heat_cw = (np.interp(q.points, self.model.corridor.velocity_mps, self._heat_c) * q.weights).ravel()
 
     def _fill_limit_rows(self, u: np.ndarray | None = None) -> None:
         """The limit samples (if the speeds changed) and their basis rows not computed yet (:meth:`_set_speeds`),
@@ -361,10 +376,12 @@ class SplineProfileLaw(ProfileLaw):
         self._seen = _seen_below(self._seen, done)
 
     def _prepare_in_pre_entry(self) -> None:
-        """Pre-entry's spare time (no correction): in one step the build's deferred limit rows, in the next the samples
-        the straight line's rigid shift moves (the translation's first direction and the heat-flux-peak phase's
-        first parameter), which the handover's node-14 move keeps (:func:`_seen_below`)."""
-        if self.limit_v is None or self._limit_rows_done < self.limit_v.size:
+        """Pre-entry's spare time (no correction): one step each, the build's deferred quadrature, its deferred limit
+        rows, then the samples the straight line's rigid shift moves (the translation's first direction and the
+        heat-flux-peak phase's first parameter), which the handover's node-14 move keeps (:func:`_seen_below`)."""
+        if self.quadrature is None:
+            self._make_quadrature()
+        elif self.limit_v is None or self._limit_rows_done < self.limit_v.size:
             self._fill_limit_rows()
         else:
             self._kept_samples(_STRAIGHT_LINE_NODES)
@@ -397,6 +414,7 @@ class SplineProfileLaw(ProfileLaw):
             self._integrate_heat_load(nav)
         if previous == Phase.PRE_ENTRY and phase != Phase.PRE_ENTRY:
             self._start_at(speed, nav.drag_mps2)
+            self._translation = _TRANSLATION_AFTER_HANDOVER
             if p.spline_reachable_bank_deg > 0.0:
                 self._cap_at_reachable_drag(nav)
         elif phase == Phase.PRE_ENTRY and not self._built_this_step:
@@ -407,11 +425,13 @@ class SplineProfileLaw(ProfileLaw):
             self.c = clamp(slope, p.transition_slope_min, self._slope_max(speed))
         elif phase != Phase.TRANSITION:
             self.c = self._slope_through_node4()
-        if self.heat_load_check and phase == Phase.PRE_ENTRY:
+        if self.heat_load_check and phase == Phase.PRE_ENTRY and self.quadrature is not None:
             self.heat_load_predicted = self.heat_load_flown + self._heat_load_to_go(self.d, speed, energy)[0]
         self.profile = self._snapshot()
 
     def predict_range(self, speed: float, energy: float) -> float:
+        if self.quadrature is None:  # the build's step (:meth:`_set_speeds`)
+            return math.nan
         if speed <= self.speeds[3]:
             t = self.terminal
             return transition_range_m(energy, t.energy_jpkg, t.drag_mps2, self.c)
@@ -421,9 +441,8 @@ class SplineProfileLaw(ProfileLaw):
         self._found_samples = False
         if phase == Phase.TRANSITION:
             self._correct_transition(energy, speed, range_to_go)
-        elif not self._translated:
-            self._translated = self._found_samples = True  # the handover's step is busy enough
-            self._translate(speed, range_to_go)
+        elif self._translate_stage(speed, range_to_go):  # the handover translation, one stage per step
+            self._found_samples = True  # a busy step
         else:
             p = self.params
             gain, err_max, step_max = {
@@ -435,8 +454,8 @@ class SplineProfileLaw(ProfileLaw):
                                       p.spline_straight_line_step_max_mps2),
             }[phase]
             self._correct_groups(self.groups(phase, speed), speed, range_to_go, gain, err_max, step_max)
-        if self.heat_load_check:
-            self._check_heat_load(phase, speed, energy)
+        if self.heat_load_check:  # translating only after the handover translation (its stages would undo it)
+            self._check_heat_load(phase, speed, energy, translate=self._translation is None)
         if phase in _NEXT_PHASE and not self._found_samples:  # a step with time to spare
             self._prepare_next_phase(phase)
         if phase != Phase.TRANSITION:
@@ -668,7 +687,7 @@ class SplineProfileLaw(ProfileLaw):
         if step > 0.0:
             self.d = self.d + step * w
 
-    def _translate(self, speed: float, range_to_go: float) -> None:
+    def _translate_stage(self, speed: float, range_to_go: float) -> bool:
         """Stage 1 of thesis 4.5: the straight-line nodes 4-10 shifted rigidly to zero the range error; then,
         if they reach a limitation first, the rest of the error by moving nodes toward the limitation on the
         side that removes it, each node in proportion to its distance to it (so they reach it together; a
@@ -686,22 +705,45 @@ class SplineProfileLaw(ProfileLaw):
         runs, seed 11: 83 in spec before, 97 after).
 
         The thesis shifts nodes 4-9 before flight (by simulation, the transition rebuilt to the new
-        node 4); here at the first closed-loop step, by Newton on the predicted range (node 10 moves
-        with them, so the connection keeps its shape). A far-from-ceiling profile and a far target leave
+        node 4); here in the first closed-loop steps, by Newton on the predicted range (node 10 moves
+        with them, so the connection keeps its shape): one Newton search per step, from that step's speed and range
+        to go, after the handover's step (which moves node 14). The command does not wait for it: at the handover
+        the reference is node 14, the vehicle's point, whatever the translation does, and the next few seconds fly
+        the first spline interval, which only the last searches move (a heat-flux-peak search first only for less
+        range). A handover below node 13 (node 14 then lies 1 m/s above it, not at the vehicle) translates at once.
+        Returns whether the step was the translation's; False once it is done (the step is then the phase's
+        correction). A far-from-ceiling profile and a far target leave
         1000 km or more after stage 1, which the heat-flux-peak correction used to chase into a skip.
         """
+        state = self._translation
+        if state is None:
+            return False
+        if state == _TRANSLATION_AFTER_HANDOVER:
+            self._translation = _TRANSLATION_START
+            if speed < self.speeds[13]:  # a handover below node 13 (V14 = V13 + 1): this step flies what it moves
+                while self._translate_stage(speed, range_to_go):
+                    pass
+            return True
         part = self.quadrature.partial(min(speed, self.speeds[13]))
-        if range_to_go < self._range(self.d, speed, part)[0]:
-            self._newton_along(self._onto_limitation(False, 10, 13), speed, range_to_go, part)
-        r = self._newton_along(_STRAIGHT_LINE_NODES, speed, range_to_go, part, keep=True)  # a fixed direction
-        more_range = range_to_go > r
-        # Toward the lower limitation the straight line goes onto it first (nodes 4-10, index 3-9), so that it
-        # takes the limitation's shape instead of keeping the mode's hump above it at low speed.
-        stages = ((3, 10), (10, 13), (3, 13)) if more_range else ((10, 13), (3, 13))
-        for first, end in stages:  # node indices [first, end)
-            if abs(range_to_go - r) < _TRANSLATION_TOLERANCE_M:
-                break
-            r = self._newton_along(self._onto_limitation(range_to_go > r, first, end), speed, range_to_go, part)
+        if state == _TRANSLATION_START:
+            self._translation = _TRANSLATION_STRAIGHT_LINE
+            if range_to_go < self._range(self.d, speed, part)[0]:  # less range: nodes 11-13 up first
+                self._newton_along(self._onto_limitation(False, 10, 13), speed, range_to_go, part)
+                return True
+            state = _TRANSLATION_STRAIGHT_LINE
+        if state == _TRANSLATION_STRAIGHT_LINE:
+            r = self._newton_along(_STRAIGHT_LINE_NODES, speed, range_to_go, part, keep=True)  # a fixed direction
+            # Toward the lower limitation the straight line goes onto it first (nodes 4-10, index 3-9), so that it
+            # takes the limitation's shape instead of keeping the mode's hump above it at low speed.
+            self._translation = ((3, 10), (10, 13), (3, 13)) if range_to_go > r else ((10, 13), (3, 13))
+            return True
+        r = self._range(self.d, speed, part)[0]
+        if not state or abs(range_to_go - r) < _TRANSLATION_TOLERANCE_M:
+            self._translation = None
+            return False
+        (first, end), self._translation = state[0], state[1:]  # node indices [first, end)
+        self._newton_along(self._onto_limitation(range_to_go > r, first, end), speed, range_to_go, part)
+        return True
 
     def _onto_limitation(self, more_range: bool, first: int, end: int) -> np.ndarray:
         """The direction that moves nodes [first, end) (0-based) onto the limitation on the side of ``more_range``
@@ -783,16 +825,17 @@ class SplineProfileLaw(ProfileLaw):
         # The transition's share (~1 %) moves with node 4 too; its derivative is left out (Newton converges).
         return q_s + q_p + self._transition_heat_load_below_node4(d[3]), dq_s + dq_p
 
-    def _check_heat_load(self, phase: Phase, speed: float, energy: float) -> None:
+    def _check_heat_load(self, phase: Phase, speed: float, energy: float, translate: bool = True) -> None:
         """The heat-load check (thesis L3192-L3198): if the flown plus the predicted heat load exceeds the
         limit less ``spline_heat_load_margin``, every node 4-14 is translated up by the same amount (more
         drag, less heat load), by Newton on the prediction, within the limitations (the part still to be
-        flown). In the transition it is only predicted (its slope c is the range's last control)."""
+        flown). In the transition, and with ``translate`` false, it is only predicted (its slope c is the range's
+        last control)."""
         target = self.heat_load_limit * (1.0 - self.params.spline_heat_load_margin)
         flown = self.heat_load_flown
         q, dq = self._heat_load_to_go(self.d, speed, energy)
         self.heat_load_translation = 0.0
-        if phase != Phase.TRANSITION and flown + q > target and dq < 0.0:
+        if translate and phase != Phase.TRANSITION and flown + q > target and dq < 0.0:
             u = self._heat_load_direction
             row = self.basis.row(min(speed, self.speeds[13]))  # the profile at the vehicle's speed, too
             room = max(float(self.limits.upper_at(speed) - row @ self.d), 0.0) / max(float(row @ u), 1e-9)
@@ -832,4 +875,5 @@ def initial_spline_profile(params: GuidanceParameters, model: GuidanceModel, tar
     """A law with its initial profile built for this entry speed (ground tools, plots)."""
     law = SplineProfileLaw(params, model, target)
     law.build(NavigationState(0.0, 0.0, 0.0, 0.0, entry_speed_mps, 0.0, 0.0, 0.0, 0.0))
+    law._make_quadrature()
     return law

@@ -81,9 +81,10 @@ def test_the_guard_caps_a_dive_onto_the_upper_limit_and_leaves_level_flight_alon
             params = GuidanceParameters(profile=profile, corridor_guard_horizon_s=horizon,
                                         spline_corridor_guard_horizon_s=horizon, corridor_guard_margin_g=2.2)
             g = EntryGuidance(params, model, TARGET, pre_entry_bank_rad=math.radians(40.0))
-            g.update(_nav(7400.0, 80e3, -1.0, 1.0))
-            out = g.update(state)
-            assert out.phase != Phase.PRE_ENTRY
+            g.update(_nav(7400.0, 80e3, -1.0, 1.0))  # the handover (pre-entry is over)
+            for _ in range(5):  # the spline's handover translation: one Newton search per step, then the law's own
+                out = g.update(state)
+            assert out.phase != Phase.PRE_ENTRY and getattr(g.law, "_translation", None) is None
             refs[horizon, name] = out.drag_reference_mps2
     g0, gravity = 9.80665, _gravity(54e3)
     sin_gamma = math.sin(math.radians(-2.4))

@@ -160,7 +160,7 @@ def test_flight_software_does_not_import_the_plant_or_ros():
 @pytest.mark.parametrize("profile", ["shuttle", "spline"])
 def test_the_aim_offset_moves_the_longitudinal_aim_and_nothing_else(model, profile):
     """``range_aim_offset_km`` (the plan's): the longitudinal guidance solves its profile for the great-circle
-    range to go less the offset, so after the handover step the profile predicts that range (to the step's
+    range to go less the offset, so after the handover steps the profile predicts that range (to the step's
     tolerance, the closed form against the great circle), 30 km less than with no offset; the reported range to
     go (the target's), the heading error and the bank sign are those of the flight without the offset."""
     bearing = initial_bearing_rad(*EIP, TARGET.latitude_rad, TARGET.longitude_rad)
@@ -171,8 +171,9 @@ def test_the_aim_offset_moves_the_longitudinal_aim_and_nothing_else(model, profi
     for offset_km in (0.0, 30.0):
         g = EntryGuidance(GuidanceParameters(profile=profile, range_aim_offset_km=offset_km), model, TARGET)
         g.update(nav(7434.85, 120e3, 1.0))
-        g.update(state)
-        outs.append(g.update(state))
+        for _ in range(6):  # the handover, and the spline's translation (one Newton search per step)
+            out = g.update(state)
+        outs.append(out)
     plain, aimed = outs
     to_go = great_circle_range_m(lat, lon, TARGET.latitude_rad, TARGET.longitude_rad)
     assert plain.range_to_go_m == aimed.range_to_go_m == pytest.approx(to_go)

@@ -103,7 +103,8 @@ def test_the_spline_law_caps_its_upper_limitation_at_the_hand_over_and_the_corre
             assert np.max(uncapped.upper_mps2[on] - law.limits.upper_mps2[on]) > 4.0  # it binds, by m/s^2
         else:
             assert np.array_equal(law.limits.upper_mps2, uncapped.upper_mps2)
-        law.correct(Phase.HEAT_FLUX_PEAK, nav.speed_mps, energy, 2_300_000.0)
+        while law._translate_stage(nav.speed_mps, 2_300_000.0):  # the handover translation's steps
+            pass
         predicted[bank_deg] = law.predict_range(nav.speed_mps, energy)
     assert predicted[0.0] == pytest.approx(2_300_000.0, abs=50.0)
     assert predicted[90.0] > 2_300_000.0 + 100_000.0

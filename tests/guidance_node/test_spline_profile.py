@@ -334,7 +334,8 @@ def test_handover_translation_reaches_the_range_to_go_past_the_straight_line_lim
     law.prepare(Phase.PRE_ENTRY, Phase.HEAT_FLUX_PEAK, nav, energy)
     before = law.d.copy()
     farther = range_to_go_km * 1000.0 > law.predict_range(nav.speed_mps, energy)
-    law.correct(Phase.HEAT_FLUX_PEAK, nav.speed_mps, energy, range_to_go_km * 1000.0)
+    while law._translate_stage(nav.speed_mps, range_to_go_km * 1000.0):  # the handover translation's steps
+        pass
     assert law.predict_range(nav.speed_mps, energy) == pytest.approx(range_to_go_km * 1000.0, abs=50.0)
     v = law.speeds
     x = np.linspace(v[3], v[9], 400)
@@ -379,7 +380,8 @@ def test_toward_the_lower_limitation_the_straight_line_goes_onto_it_before_the_h
     before = law.d.copy()
     lower = law.limits.lower_at(law.speeds)
     assert np.ptp(before[3:10] - lower[3:10]) > 0.5  # the mode's straight line is not parallel to its limitation
-    law.correct(Phase.HEAT_FLUX_PEAK, nav.speed_mps, energy, 4_700_000.0)
+    while law._translate_stage(nav.speed_mps, 4_700_000.0):  # the handover translation's steps
+        pass
     assert law.predict_range(nav.speed_mps, energy) == pytest.approx(4_700_000.0, abs=50.0)
     assert np.ptp(law.d[3:10] - lower[3:10]) < 0.15
     x = np.linspace(law.speeds[3], law.speeds[9], 400)
@@ -404,7 +406,7 @@ def test_a_blocked_rigid_group_moves_its_free_nodes_toward_the_limitation(model)
     nav = NavigationState(270.0, 0.0, 0.0, 79_800.0, 7425.0, math.radians(-0.5), 0.0, 1.48, 480.0)
     energy = specific_energy_jpkg(nav.speed_mps, nav.altitude_m)
     law.prepare(Phase.PRE_ENTRY, Phase.HEAT_FLUX_PEAK, nav, energy)
-    law._translated = True  # past the handover: the per-step correction
+    law._translation = None  # past the handover translation: the per-step correction
     before, r0 = law.d.copy(), law.predict_range(nav.speed_mps, energy)
     lower = law.limits.lower_at(law.speeds)
     assert before[3] == pytest.approx(lower[3]) and before[4] == pytest.approx(lower[4])
@@ -436,7 +438,8 @@ def test_heat_flux_peak_correction_keeps_the_drag_rising_as_the_speed_falls(mode
     nav = NavigationState(340.0, 0.0, 0.0, 80_300.0, 7360.0, math.radians(-0.3), 0.0, 1.45, 480.0)
     energy = specific_energy_jpkg(nav.speed_mps, nav.altitude_m)
     law.prepare(Phase.PRE_ENTRY, Phase.HEAT_FLUX_PEAK, nav, energy)
-    law.correct(Phase.HEAT_FLUX_PEAK, nav.speed_mps, energy, 4_620_000.0)  # the handover translation
+    while law._translate_stage(nav.speed_mps, 4_620_000.0):  # the handover translation's steps
+        pass
     start = law.d.copy()
     reached = 0
     for speed in np.linspace(7350.0, 6850.0, 300):
@@ -463,7 +466,7 @@ def test_cycles_of_more_and_less_range_do_not_build_a_hump_at_node_9(model):
     nav = NavigationState(270.0, 0.0, 0.0, 79_800.0, 7425.0, math.radians(-0.5), 0.0, 1.48, 480.0)
     energy = specific_energy_jpkg(nav.speed_mps, nav.altitude_m)
     law.prepare(Phase.PRE_ENTRY, Phase.HEAT_FLUX_PEAK, nav, energy)
-    law._translated = True  # past the handover: the per-step correction
+    law._translation = None  # past the handover translation: the per-step correction
     speed = 7300.0
 
     def hump(d):
