@@ -6,8 +6,9 @@ For each profile (shuttle, spline in the given modes) on a scenario: the whole d
 ``--repeat``), and the guidance step alone (``EntryGuidance.update`` timed inside ``--repeat`` more
 flights, each step's least time over them: median, 99th percentile and largest over the closed-loop
 steps, and every step, pre-entry too, over issue 12's 0.5 ms, by name; the handover step, the first
-closed-loop one, which holds the spline's node-14 move and translation; the largest closed-loop step of a
-single flight, noise included; the first step, which builds the profile during pre-entry).
+closed-loop one, which holds the spline's node-14 move (its translation follows, a search per step); the
+largest closed-loop step of a single flight, noise included; the first step, which builds the profile during
+pre-entry).
 
 ``--warm N`` adds the same steps warm: each repeated on N copies of its guidance state (``copy.deepcopy`` before
 the step), the least and the median over the copies; the difference to the flight's number is what running once,

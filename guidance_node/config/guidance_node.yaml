@@ -14,7 +14,7 @@ guidance_node:
     spline_upper_margin_far_from_heat_flux_g: 0.2            # far_from_heat_flux mode: the upper limitation on the heat-flux-peak speeds lies this far below [g] (> 0)
     spline_upper_margin_far_from_pressure_load_g: 0.15       # far_from_dynamic_pressure / far_from_load_factor modes: the upper limitation below the heat-flux peak lies this far below the upper limit [g] (> 0)
     spline_limit_distance_fraction: 0.25                     # a limitation margin is never more than this fraction of the corridor width at the narrowest node [-] (in (0, 1])
-    spline_translate_iterations: 8                           # Newton iterations of the translation of the straight-line nodes at the first closed-loop step [-] (>= 0)
+    spline_translate_iterations: 8                           # Newton iterations of each search of the handover translation (one search per step after the handover) [-] (>= 0)
     spline_heat_flux_peak_gain: 0.5                          # heat-flux-peak phase: constant gain on the range error [-] (in (0, 1])
     spline_heat_flux_peak_range_error_max_m: 50000.0         # heat-flux-peak phase: saturation of the range error used per step [m] (> 0)
     spline_heat_flux_peak_step_max_mps2: 0.1                 # heat-flux-peak phase: largest change of a known term per step [m/s^2] (> 0)

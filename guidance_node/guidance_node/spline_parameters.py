@@ -78,7 +78,7 @@ class SplineProfileParameters(NodeParameters):
         0.25, "a limitation margin is never more than this fraction of the corridor width at the narrowest node [-]",
         'thesis L2172-L2185 (a quarter of the width)')
     spline_translate_iterations: int = describe(
-        8, "Newton iterations of the translation of the straight-line nodes at the first closed-loop step [-]",
+        8, "Newton iterations of each search of the handover translation (one search per step after the handover) [-]",
         minimum=0, source='thesis 4.5 stage 1 (10 iterations, by simulation there)')
     spline_heat_flux_peak_gain: float = _gain(
         0.5, "heat-flux-peak phase: constant gain on the range error [-]", 'thesis Figs. 92-93 (values lost), tuned')

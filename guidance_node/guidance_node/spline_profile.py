@@ -22,11 +22,11 @@ range flown on the parameter's segments); ``|dk|`` is saturated per step and bou
 part of the profile still to be flown stays within the limitations (eqs. 96-97, on the corridor
 grid, not only at the segment ends), with nodes 11-14 kept in order (node k >= node k + 1: the drag does
 not fall as the speed falls before the connection). The range is recomputed after every parameter (thesis: "with
-the updated error"). At the first closed-loop step the straight-line nodes are translated rigidly to
-zero the range error (thesis 4.5 stage 1, here by Newton on the predicted range instead of by
+the updated error"). After the handover (node 14 moved to the vehicle's point) the straight-line nodes are
+translated rigidly to zero the range error (thesis 4.5 stage 1, here by Newton on the predicted range instead of by
 simulation); where a limitation stops them, nodes move toward it until the profile's range is the range to
-go (toward the lower one nodes 4-10 first, then 11-13, then 4-13; toward the upper one 11-13, then 4-13:
-:meth:`SplineProfileLaw._translate`). A rigid group stopped by a limitation
+go (toward the lower one nodes 4-10 first, then 11-13, then 4-13; toward the upper one 11-13, then 4-13), one
+Newton search per step (:meth:`SplineProfileLaw._translate_stage`). A rigid group stopped by a limitation
 passes the rest of its step to its free nodes (:meth:`SplineProfileLaw._toward_limitation`). Before the
 transition its slope c joins node 4 to the terminal point (the transition
 follows node 4: no drag step at V4); at V4 it starts from the vehicle's energy, as in ch. 3.
@@ -441,7 +441,7 @@ class SplineProfileLaw(ProfileLaw):
         self._found_samples = False
         if phase == Phase.TRANSITION:
             self._correct_transition(energy, speed, range_to_go)
-        elif self._translate_stage(speed, range_to_go):  # the handover translation, one stage per step
+        elif self._translate_stage(speed, range_to_go):  # the handover translation, one Newton search per step
             self._found_samples = True  # a busy step
         else:
             p = self.params
@@ -711,9 +711,11 @@ class SplineProfileLaw(ProfileLaw):
         the reference is node 14, the vehicle's point, whatever the translation does, and the next few seconds fly
         the first spline interval, which only the last searches move (a heat-flux-peak search first only for less
         range). A handover below node 13 (node 14 then lies 1 m/s above it, not at the vehicle) translates at once.
+        A far-from-ceiling profile and a far target leave 1000 km or more after stage 1, which the heat-flux-peak
+        correction used to chase into a skip.
+
         Returns whether the step was the translation's; False once it is done (the step is then the phase's
-        correction). A far-from-ceiling profile and a far target leave
-        1000 km or more after stage 1, which the heat-flux-peak correction used to chase into a skip.
+        correction).
         """
         state = self._translation
         if state is None:

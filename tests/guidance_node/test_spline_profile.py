@@ -360,6 +360,65 @@ def test_handover_translation_reaches_the_range_to_go_past_the_straight_line_lim
     assert np.all(new >= np.minimum(lo, old) - tol) and np.all(new <= np.maximum(hi, old) + tol)
 
 
+def test_the_handover_translation_takes_one_newton_search_per_step_after_the_handovers_own(monkeypatch):
+    """Issue 12's step time: the handover's step moves node 14 to the vehicle's point and no more, so its reference
+    is the sensed drag there whatever the translation does; the translation follows, one Newton search per step
+    (at most five: for less range, the straight line's shift, three onto a limitation), each from its own step's
+    state; the last search ends on the range to go (Newton's 50 m), and from then on the steps correct. Counted
+    in the IXV flight (equidistant) by wrapping the law's Newton search and the guidance step."""
+    from guidance_node import spline_profile
+    from guidance_node.entry_guidance import EntryGuidance
+    from reentry_sil.runs.direct_loop import FlightSetup, fly_closed_loop
+    from tests.conftest import REPO
+
+    steps, searches = [], []
+    update, newton = EntryGuidance.update, spline_profile.SplineProfileLaw._newton_along
+
+    def counted_update(self, nav):
+        steps.append(nav)
+        return update(self, nav)
+
+    def counted_newton(self, u, speed, range_to_go, part, keep=False):
+        r = newton(self, u, speed, range_to_go, part, keep)
+        searches.append((len(steps) - 1, r, range_to_go))
+        return r
+
+    monkeypatch.setattr(EntryGuidance, "update", counted_update)
+    monkeypatch.setattr(spline_profile.SplineProfileLaw, "_newton_along", counted_newton)
+    setup = FlightSetup.from_files(REPO / "scenarios" / "ixv_nominal.yaml",
+                                   overrides={"guidance_node": {"profile": "spline"}})
+    result = fly_closed_loop(setup, pre_entry_bank_rad=math.radians(16.0))
+    h = next(i for i, o in enumerate(result.guidance) if o.phase.value != "pre_entry")
+    assert result.guidance[h].drag_reference_mps2 == pytest.approx(steps[h].drag_mps2, rel=1e-9)
+    per_step = [i for i, _, _ in searches]
+    assert per_step == list(range(h + 1, h + 1 + len(per_step)))  # one per step, from the step after the handover
+    assert 2 <= len(per_step) <= 5
+    _, r, range_to_go = searches[-1]
+    assert r == pytest.approx(range_to_go, abs=50.0)
+
+
+def test_the_builds_quadrature_follows_in_the_next_pre_entry_step_with_the_same_numbers(model):
+    """Issue 12's step time: the build's step (the first) leaves the range quadrature to the next pre-entry step,
+    so it predicts no range (NaN); from that step on the law predicts, bit for bit, what a law built with its
+    quadrature at once (the ground tools' ``initial_spline_profile``) predicts."""
+    from guidance_node.drag_model import specific_energy_jpkg
+    from guidance_node.spline_profile import SplineProfileLaw
+    from reentry_common.topics import GuidancePhase as Phase
+
+    params = GuidanceParameters(profile="spline")
+    law = SplineProfileLaw(params, model, TARGET)
+    first = NavigationState(0.0, 0.0, 0.0, 120e3, V_EIP, math.radians(-1.2), 0.0, 0.0, 0.1)
+    energy = specific_energy_jpkg(V_EIP, 120e3)
+    law.build(first)
+    law.prepare(Phase.PRE_ENTRY, Phase.PRE_ENTRY, first, energy)  # the build's step
+    assert math.isnan(law.predict_range(V_EIP, energy))
+    law.prepare(Phase.PRE_ENTRY, Phase.PRE_ENTRY, first._replace(time_s=1.0), energy)  # the next step
+    at_once = initial_spline_profile(params, model, TARGET, V_EIP)
+    for speed in (V_EIP, 7300.0, 6000.0, 4000.0):
+        e = specific_energy_jpkg(speed, 60e3)
+        assert law.predict_range(speed, e) == at_once.predict_range(speed, e)
+
+
 def test_toward_the_lower_limitation_the_straight_line_goes_onto_it_before_the_heat_flux_peak_nodes(model):
     """The equidistant straight line has the corridor middle's shape (node 7 about 1 m/s^2 above nodes 4 and 10);
     shifted rigidly down, its first node on the lower limitation stops it with the others above: a hump over

@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 1269015997590
+    nanoseconds: 1268871669698
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 13981
+  message_count: 13970
   topics_with_message_count:
     - topic_metadata:
         name: /clock
@@ -28,7 +28,7 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_692f7a66e93a3c83e71765d033b60349ba68023a8c689a79e48078bcb5c58564
-      message_count: 1271
+      message_count: 1270
     - topic_metadata:
         name: /sim/odometry
         type: nav_msgs/msg/Odometry
@@ -50,7 +50,7 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
-      message_count: 1271
+      message_count: 1270
     - topic_metadata:
         name: /sim/imu
         type: sensor_msgs/msg/Imu
@@ -72,7 +72,7 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_7d9a00ff131080897a5ec7e26e315954b8eae3353c3f995c55faf71574000b5b
-      message_count: 1271
+      message_count: 1270
     - topic_metadata:
         name: /nav/odometry
         type: nav_msgs/msg/Odometry
@@ -94,7 +94,7 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
-      message_count: 1271
+      message_count: 1270
     - topic_metadata:
         name: /nav/imu
         type: sensor_msgs/msg/Imu
@@ -116,7 +116,7 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_7d9a00ff131080897a5ec7e26e315954b8eae3353c3f995c55faf71574000b5b
-      message_count: 1271
+      message_count: 1270
     - topic_metadata:
         name: /guidance/drag
         type: geometry_msgs/msg/Vector3Stamped
@@ -138,7 +138,7 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_d4829622288cbb443886e7ea94ea5671a3b1be6bab4ad04224432a65f7d7887a
-      message_count: 1271
+      message_count: 1270
     - topic_metadata:
         name: /guidance/bank
         type: geometry_msgs/msg/Vector3Stamped
@@ -160,7 +160,7 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_d4829622288cbb443886e7ea94ea5671a3b1be6bab4ad04224432a65f7d7887a
-      message_count: 1271
+      message_count: 1270
     - topic_metadata:
         name: /guidance/range
         type: geometry_msgs/msg/Vector3Stamped
@@ -182,7 +182,7 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_d4829622288cbb443886e7ea94ea5671a3b1be6bab4ad04224432a65f7d7887a
-      message_count: 1271
+      message_count: 1270
     - topic_metadata:
         name: /guidance/lateral
         type: geometry_msgs/msg/Vector3Stamped
@@ -204,7 +204,7 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_d4829622288cbb443886e7ea94ea5671a3b1be6bab4ad04224432a65f7d7887a
-      message_count: 1271
+      message_count: 1270
     - topic_metadata:
         name: /guidance/status
         type: diagnostic_msgs/msg/DiagnosticArray
@@ -226,7 +226,7 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-      message_count: 1271
+      message_count: 1270
     - topic_metadata:
         name: /control/bank_command
         type: geometry_msgs/msg/Vector3Stamped
@@ -248,7 +248,7 @@ rosbag2_bagfile_information:
               nsec: 0
             avoid_ros_namespace_conventions: false
         type_description_hash: RIHS01_d4829622288cbb443886e7ea94ea5671a3b1be6bab4ad04224432a65f7d7887a
-      message_count: 1271
+      message_count: 1270
   compression_format: ""
   compression_mode: ""
   relative_file_paths:
@@ -258,11 +258,11 @@ rosbag2_bagfile_information:
       starting_time:
         nanoseconds_since_epoch: 0
       duration:
-        nanoseconds: 1269015997590
-      message_count: 13981
+        nanoseconds: 1268871669698
+      message_count: 13970
   custom_data:
     command: scripts/refresh_golden_bag.py
-    git_revision: aaca221
+    git_revision: d355f94
     golden: "topics: /clock /sim/odometry /sim/imu /nav/odometry /nav/imu /guidance/drag /guidance/bank /guidance/range /guidance/lateral /guidance/status /control/bank_command"
     mode: in-process
     parameters_file: "parameters.yaml (attachment)"
