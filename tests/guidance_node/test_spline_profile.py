@@ -397,6 +397,25 @@ def test_the_handover_translation_takes_one_newton_search_per_step_after_the_han
     assert r == pytest.approx(range_to_go, abs=50.0)
 
 
+def test_a_handover_below_node_13_translates_in_its_own_step(model):
+    """Where the vehicle hands over below node 13 (a late, steep pre-entry), node 14 goes 1 m/s above node 13 instead
+    of to the vehicle's point, so the handover's reference lies on the part the translation moves: that step runs
+    every search at once. Checked: after the handover step's one correction no search is left and the profile
+    predicts the range to go (Newton's 50 m), asked 50 km beyond its own prediction."""
+    from guidance_node.drag_model import specific_energy_jpkg
+    from reentry_common.topics import GuidancePhase as Phase
+
+    law = law_for(model)
+    nav = NavigationState(400.0, 0.0, 0.0, 66_000.0, 6500.0, math.radians(-0.5), 0.0, 10.0, 9000.0)
+    assert nav.speed_mps < law.speeds[12]
+    energy = specific_energy_jpkg(nav.speed_mps, nav.altitude_m)
+    law.prepare(Phase.PRE_ENTRY, Phase.STRAIGHT_LINE, nav, energy)
+    aim = law.predict_range(nav.speed_mps, energy) + 50_000.0
+    law.correct(Phase.STRAIGHT_LINE, nav.speed_mps, energy, aim)
+    assert law._translation is None
+    assert law.predict_range(nav.speed_mps, energy) == pytest.approx(aim, abs=50.0)
+
+
 def test_the_builds_quadrature_follows_in_the_next_pre_entry_step_with_the_same_numbers(model):
     """Issue 12's step time: the build's step (the first) leaves the range quadrature to the next pre-entry step,
     so it predicts no range (NaN); from that step on the law predicts, bit for bit, what a law built with its
