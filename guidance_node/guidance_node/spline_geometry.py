@@ -30,7 +30,7 @@ from .spline_parameters import SHALLOW_MODES
 
 __all__ = ["NODE_COUNT", "heat_flux_end_candidates", "heat_flux_end_speed", "mach_speed_on_curve", "node_speeds",
            "equidistant_drags", "mode_node_drags", "Limitations", "limitations", "limitation_margin_cap_mps2",
-           "largest_limitation_margin_mps2"]
+           "limitation_margins_g", "largest_limitation_margin_mps2"]
 
 NODE_COUNT = 14
 
@@ -158,15 +158,22 @@ def limitation_margin_cap_mps2(corridor: GuidanceCorridor, node_v: np.ndarray, p
     return params.spline_limit_distance_fraction * float(np.min(up - ceil))
 
 
+def limitation_margins_g(mode: str, params) -> tuple[float, float, float | None, bool]:
+    """A mode's limitation margins (thesis 4.1) [g]: (lower, upper, the mode's other upper margin or None, whether
+    that one holds on the heat-flux-peak speeds (from V11 up) rather than below them)."""
+    low = params.spline_lower_margin_far_from_ceiling_g if mode == "far_from_ceiling" else params.spline_lower_margin_g
+    up = params.spline_upper_margin_g
+    if mode == "far_from_heat_flux":
+        return low, up, params.spline_upper_margin_far_from_heat_flux_g, True
+    if mode in SHALLOW_MODES:
+        return low, up, params.spline_upper_margin_far_from_pressure_load_g, False
+    return low, up, None, False
+
+
 def largest_limitation_margin_mps2(mode: str, params) -> float:
     """The largest margin :func:`limitations` asks for in this mode: a cap at least this large changes nothing."""
-    low = params.spline_lower_margin_far_from_ceiling_g if mode == "far_from_ceiling" else params.spline_lower_margin_g
-    up = [params.spline_upper_margin_g]
-    if mode == "far_from_heat_flux":
-        up.append(params.spline_upper_margin_far_from_heat_flux_g)
-    elif mode in SHALLOW_MODES:
-        up.append(params.spline_upper_margin_far_from_pressure_load_g)
-    return max(low, *up) * G0
+    low, up, other, _ = limitation_margins_g(mode, params)
+    return max(low, up, up if other is None else other) * G0
 
 
 def limitations(mode: str, corridor: GuidanceCorridor, node_v: np.ndarray, params,
@@ -175,20 +182,18 @@ def limitations(mode: str, corridor: GuidanceCorridor, node_v: np.ndarray, param
 
     Lower: the ceiling + 0.1 g (far_from_ceiling) or + 0.02 g (other modes). Upper: the upper limit
     - 0.1 g, - 0.2 g on the heat-flux-peak speeds (far_from_heat_flux), - 0.15 g below them (far
-    from q or n). Each margin is at most ``cap`` (by default :func:`limitation_margin_cap_mps2`). Upper >= lower.
+    from q or n): :func:`limitation_margins_g`. Each margin is at most ``cap`` (by default
+    :func:`limitation_margin_cap_mps2`). Upper >= lower.
     """
     v = corridor.velocity_mps
     up, ceil = corridor.upper_drag_mps2, corridor.ceiling_drag_mps2
     if cap is None:
         cap = limitation_margin_cap_mps2(corridor, node_v, params)
-    low_g = (params.spline_lower_margin_far_from_ceiling_g if mode == "far_from_ceiling"
-             else params.spline_lower_margin_g)
+    low_g, upper_g, other_g, on_heat_flux_peak = limitation_margins_g(mode, params)
     lower = ceil + min(low_g * G0, cap)
-    up_g = np.full(v.shape, params.spline_upper_margin_g)
-    hfp = v >= node_v[10]
-    if mode == "far_from_heat_flux":
-        up_g[hfp] = params.spline_upper_margin_far_from_heat_flux_g
-    elif mode in SHALLOW_MODES:
-        up_g[~hfp] = params.spline_upper_margin_far_from_pressure_load_g
+    up_g = np.full(v.shape, upper_g)
+    if other_g is not None:
+        hfp = v >= node_v[10]
+        up_g[hfp if on_heat_flux_peak else ~hfp] = other_g
     upper = np.maximum(up - np.minimum(up_g * G0, cap), lower)
     return Limitations(v, lower, upper)

@@ -66,6 +66,7 @@ from .spline_geometry import (
     heat_flux_end_speed,
     largest_limitation_margin_mps2,
     limitation_margin_cap_mps2,
+    limitation_margins_g,
     limitations,
     mach_speed_on_curve,
     mode_node_drags,
@@ -227,9 +228,8 @@ def _uncapped_limitations(params: GuidanceParameters, model: GuidanceModel,
         return None
     c = model.corridor
     cache = _PRE_FLIGHT.setdefault(model.drag_model, {})
-    key = ("limitations", id(c), params.spline_mode, pre.terminal.speed_mps, pre.v4, params.spline_lower_margin_g,
-           params.spline_lower_margin_far_from_ceiling_g, params.spline_upper_margin_g,
-           params.spline_upper_margin_far_from_heat_flux_g, params.spline_upper_margin_far_from_pressure_load_g)
+    key = ("limitations", id(c), params.spline_mode, pre.terminal.speed_mps, pre.v4,
+           limitation_margins_g(params.spline_mode, params))  # all they depend on, the cap being infinite
     hit = cache.get(key)
     if hit is None or hit[0] is not c:
         v11 = heat_flux_end_speed(c, math.inf, pre.v11_candidates)
